@@ -1,0 +1,6 @@
+# The free-surface Green-function BEM.
+file(GLOB TETHYS_BEM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(tethys_bem STATIC ${TETHYS_BEM_SOURCES})
+target_include_directories(tethys_bem PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${LAPACKE_INCLUDE_DIR})
+target_link_libraries(tethys_bem PUBLIC tethys_mesher Eigen3::Eigen OpenMP::OpenMP_CXX
+                      PRIVATE ${LAPACKE_LIBRARY} LAPACK::LAPACK BLAS::BLAS)

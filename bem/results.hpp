@@ -1,0 +1,51 @@
+// Plain result values of the BEM: what io writes and tests compare. SI units, dimensional,
+// about the body reference point, complex amplitudes per unit wave amplitude, e^{iωt} convention.
+#pragma once
+
+#include "bem/hydrostatics.hpp"
+
+#include <Eigen/Core>
+
+#include <complex>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace tethys::bem {
+
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Vec6c = Eigen::Matrix<std::complex<double>, 6, 1>;
+
+/// Water and gravity. depth = +infinity means deep water.
+struct Environment {
+  double rho{1025.0};     ///< [kg/m^3]
+  double g{9.80665};      ///< [m/s^2]
+  double depth{std::numeric_limits<double>::infinity()};  ///< [m]
+  [[nodiscard]] bool infinite_depth() const { return !(depth < std::numeric_limits<double>::infinity()); }
+};
+
+/// Everything solved at one wave frequency.
+struct FrequencyResult {
+  double omega{0};        ///< wave frequency [rad/s]
+  double wavenumber{0};   ///< k with ω² = g k tanh(k h) [1/m]
+  Mat6 added_mass{Mat6::Zero()};         ///< A_ij [kg, kg m, kg m^2]
+  Mat6 radiation_damping{Mat6::Zero()};  ///< B_ij [kg/s, ...]
+  /// Excitation per heading, X_i [N/m, N m/m]: diffraction potential (Froude–Krylov + scattering).
+  std::vector<Vec6c> excitation_diffraction;
+  /// Excitation per heading from the Haskind relation (radiation potentials and incident wave).
+  std::vector<Vec6c> excitation_haskind;
+  /// Froude–Krylov part alone (incident-wave pressure), per heading.
+  std::vector<Vec6c> froude_krylov;
+};
+
+/// A whole run: inputs that define it and the per-frequency results in solve order.
+struct HydroDatabase {
+  std::string name;
+  Environment environment;
+  Vec3 reference_point{Vec3::Zero()};
+  std::vector<double> heading_deg;      ///< wave directions of propagation [deg]
+  Hydrostatics hydrostatics;
+  std::vector<FrequencyResult> frequencies;
+};
+
+}  // namespace tethys::bem

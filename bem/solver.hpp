@@ -1,0 +1,48 @@
+// The BEM solver: for one mesh and environment, solves the radiation (6 rigid modes) and
+// diffraction (any list of headings) problems frequency by frequency, with one influence-matrix
+// build and one LU factorisation per frequency for all right-hand sides.
+#pragma once
+
+#include "bem/results.hpp"
+#include "mesher/panel_mesh.hpp"
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace tethys::bem {
+
+struct SolverOptions {
+  int threads{0};                      ///< OpenMP threads for assembly; 0 = all cores
+  Vec3 reference_point{Vec3::Zero()};  ///< rotations and moments are about this point [m]
+};
+
+/// Owns the frequency-independent parts of a mesh (geometry, Rankine integrals) and the work
+/// matrices, reused for every frequency.
+class BemSolver final {
+ public:
+  /// Throws InputError for a mesh that cannot be solved (empty, sea bed above a panel, ...).
+  BemSolver(const PanelMesh& mesh, const Environment& environment, const SolverOptions& options = {});
+  ~BemSolver();
+  BemSolver(const BemSolver&) = delete;
+  BemSolver& operator=(const BemSolver&) = delete;
+
+  /// Solves at wave frequency omega [rad/s] (> 0) for the headings [deg].
+  [[nodiscard]] FrequencyResult solve(double omega, const std::vector<double>& heading_deg);
+
+  [[nodiscard]] const Hydrostatics& hydrostatics() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Solves every frequency in order; `on_frequency` is called as soon as each one is done (the
+/// writers use it to stream results so a long run never loses finished work).
+[[nodiscard]] HydroDatabase solve_frequencies(const PanelMesh& mesh, const Environment& environment,
+                                              const std::vector<double>& omega,
+                                              const std::vector<double>& heading_deg,
+                                              const SolverOptions& options = {},
+                                              const std::function<void(const FrequencyResult&)>& on_frequency = {});
+
+}  // namespace tethys::bem

@@ -1,0 +1,5 @@
+# Panel mesh type and geometry, simple shape generators. (The CGAL space-frame mesher joins here later.)
+file(GLOB TETHYS_MESHER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(tethys_mesher STATIC ${TETHYS_MESHER_SOURCES})
+target_include_directories(tethys_mesher PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tethys_mesher PUBLIC Eigen3::Eigen)

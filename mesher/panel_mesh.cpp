@@ -1,0 +1,142 @@
+// Panel geometry: centroid, normal, area, diameter and Gauss points of flat constant panels.
+#include "mesher/panel_mesh.hpp"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace tethys {
+namespace {
+
+// Gauss-Legendre nodes/weights on [0, 1], orders 1..4 (Abramowitz & Stegun 25.4.30).
+struct Gauss01 {
+  std::vector<double> x, w;
+};
+
+Gauss01 gauss01(int order) {
+  switch (order) {
+    case 1: return {{0.5}, {1.0}};
+    case 2: {
+      const double a = 0.5 / std::sqrt(3.0);
+      return {{0.5 - a, 0.5 + a}, {0.5, 0.5}};
+    }
+    case 3: {
+      const double a = 0.5 * std::sqrt(0.6);
+      return {{0.5 - a, 0.5, 0.5 + a}, {5.0 / 18, 8.0 / 18, 5.0 / 18}};
+    }
+    case 4: {
+      const double s = std::sqrt(6.0 / 5.0);
+      const double x1 = std::sqrt(3.0 / 7.0 - 2.0 / 7.0 * s), x2 = std::sqrt(3.0 / 7.0 + 2.0 / 7.0 * s);
+      const double w1 = (18.0 + std::sqrt(30.0)) / 36.0, w2 = (18.0 - std::sqrt(30.0)) / 36.0;
+      return {{0.5 - 0.5 * x2, 0.5 - 0.5 * x1, 0.5 + 0.5 * x1, 0.5 + 0.5 * x2},
+              {0.5 * w2, 0.5 * w1, 0.5 * w1, 0.5 * w2}};
+    }
+    default: throw std::invalid_argument("quadrature order must be 1..4");
+  }
+}
+
+}  // namespace
+
+Panel make_panel(const std::vector<Vec3>& input) {
+  // Drop repeated consecutive vertices (GDF files write triangles as quads with a repeated vertex).
+  std::vector<Vec3> v;
+  for (const Vec3& p : input) {
+    if (v.empty() || (p - v.back()).norm() > 1e-12 * (1.0 + p.norm())) v.push_back(p);
+  }
+  while (v.size() > 1 && (v.front() - v.back()).norm() <= 1e-12 * (1.0 + v.front().norm())) v.pop_back();
+  if (v.size() < 3 || v.size() > 4) {
+    throw std::invalid_argument("a panel needs 3 or 4 distinct vertices, got " + std::to_string(v.size()));
+  }
+  Panel panel;
+  panel.vertex_count = static_cast<int>(v.size());
+  // Area vector: half the cross product of the diagonals (quad) or of two edges (triangle).
+  Vec3 area_vector = panel.vertex_count == 4 ? 0.5 * (v[2] - v[0]).cross(v[3] - v[1])
+                                             : 0.5 * (v[1] - v[0]).cross(v[2] - v[0]);
+  const double area_norm = area_vector.norm();
+  panel.normal = area_norm > 0 ? Vec3(area_vector / area_norm) : Vec3::Zero();
+  Vec3 mean = Vec3::Zero();
+  for (const Vec3& p : v) mean += p;
+  mean /= static_cast<double>(v.size());
+  for (int k = 0; k < panel.vertex_count; ++k) {
+    // Project onto the mean plane so that the flat-panel integrals are exact for this panel.
+    panel.vertices[k] = area_norm > 0 ? Vec3(v[k] - panel.normal.dot(v[k] - mean) * panel.normal) : v[k];
+  }
+  // Area and centroid by the fan of triangles from vertex 0.
+  double area = 0.0;
+  Vec3 centroid = Vec3::Zero();
+  for (int k = 1; k + 1 < panel.vertex_count; ++k) {
+    const Vec3& a = panel.vertices[0];
+    const Vec3& b = panel.vertices[k];
+    const Vec3& c = panel.vertices[k + 1];
+    const double t = 0.5 * (b - a).cross(c - a).dot(panel.normal);
+    area += t;
+    centroid += t * (a + b + c) / 3.0;
+  }
+  panel.area = area;
+  panel.centroid = area != 0.0 ? Vec3(centroid / area) : mean;
+  for (int a = 0; a < panel.vertex_count; ++a) {
+    for (int b = a + 1; b < panel.vertex_count; ++b) {
+      panel.diameter = std::max(panel.diameter, (panel.vertices[a] - panel.vertices[b]).norm());
+    }
+  }
+  return panel;
+}
+
+std::vector<QuadraturePoint> quadrature_points(const Panel& panel, int order) {
+  std::vector<QuadraturePoint> points;
+  if (order == 1) {
+    points.push_back({panel.centroid, panel.area});
+    return points;
+  }
+  const Gauss01 g = gauss01(order);
+  const auto& v = panel.vertices;
+  for (std::size_t a = 0; a < g.x.size(); ++a) {
+    for (std::size_t b = 0; b < g.x.size(); ++b) {
+      const double u = g.x[a], s = g.x[b];
+      Vec3 p, du, ds;
+      if (panel.vertex_count == 4) {
+        // Bilinear map of the unit square onto the quadrilateral.
+        p = (1 - u) * (1 - s) * v[0] + u * (1 - s) * v[1] + u * s * v[2] + (1 - u) * s * v[3];
+        du = (1 - s) * (v[1] - v[0]) + s * (v[2] - v[3]);
+        ds = (1 - u) * (v[3] - v[0]) + u * (v[2] - v[1]);
+      } else {
+        // Collapsed square: (u, s) -> v0 + u (v1 - v0) + u s (v2 - v1).
+        p = v[0] + u * (v[1] - v[0]) + u * s * (v[2] - v[1]);
+        du = (v[1] - v[0]) + s * (v[2] - v[1]);
+        ds = u * (v[2] - v[1]);
+      }
+      const double jacobian = du.cross(ds).norm();
+      points.push_back({p, g.w[a] * g.w[b] * jacobian});
+    }
+  }
+  return points;
+}
+
+void PanelMesh::add(const Panel& panel, MemberId member_id, PanelKind panel_kind) {
+  panels.push_back(panel);
+  member.push_back(member_id);
+  kind.push_back(panel_kind);
+}
+
+PanelMesh mirrored(const PanelMesh& mesh, int axis) {
+  PanelMesh out;
+  out.name = mesh.name;
+  for (std::size_t i = 0; i < mesh.size(); ++i) {
+    const Panel& p = mesh.panels[i];
+    std::vector<Vec3> v;
+    for (int k = p.vertex_count - 1; k >= 0; --k) {
+      Vec3 q = p.vertices[k];
+      q[axis] = -q[axis];
+      v.push_back(q);
+    }
+    out.add(make_panel(v), mesh.member[i], mesh.kind[i]);
+  }
+  return out;
+}
+
+void append(PanelMesh& mesh, const PanelMesh& other) {
+  for (std::size_t i = 0; i < other.size(); ++i) mesh.add(other.panels[i], other.member[i], other.kind[i]);
+}
+
+}  // namespace tethys
