@@ -1,0 +1,52 @@
+// The free-surface Green function, split as WAMIT and Capytaine do: Rankine terms (integrated
+// exactly over panels, bem/rankine.hpp) plus a smooth wave part, evaluated here by a kernel
+// chosen once per frequency. Swapping the wave-part algorithm touches one file.
+//
+// Infinite depth:  G = 1/r + 1/r' + G_wave,            r' to the image ξ' = (ξ, η, −ζ)
+// Finite depth h:  G = 1/r + 1/r' + 1/r'' + G_wave,    r'' to the sea-bed image (ξ, η, −2h − ζ)
+// with e^{iωt} time dependence and outgoing waves (WAMIT Theory Manual ch. 2; Wehausen & Laitone 1960
+// eq. 13.17-13.18; John 1950). G satisfies ∂G/∂z = K G on z = 0, K = ω²/g.
+#pragma once
+
+#include <complex>
+#include <memory>
+
+namespace tethys::bem {
+
+/// Wave part of G between a field point at depth z and a source at depth ζ, a horizontal distance
+/// R apart, with its derivatives. Units: G [1/m], derivatives [1/m²].
+struct WavePart {
+  std::complex<double> value;
+  std::complex<double> d_dR;     ///< ∂/∂R (R = horizontal distance field − source)
+  std::complex<double> d_dz;     ///< ∂/∂z, field-point depth
+  std::complex<double> d_dzeta;  ///< ∂/∂ζ, source depth
+};
+
+/// Interface of a wave-part kernel at one frequency.
+class WaveGreenFunction {
+ public:
+  virtual ~WaveGreenFunction() = default;
+  /// R >= 0, z <= 0, ζ <= 0 [m], not both on the free surface at R = 0.
+  [[nodiscard]] virtual WavePart evaluate(double R, double z, double zeta) const = 0;
+  /// True when G has the sea-bed image term 1/r'' (finite depth).
+  [[nodiscard]] virtual bool has_seabed_image() const = 0;
+  /// Wavenumber k of the propagating mode [1/m] (ω² = g k tanh k h).
+  [[nodiscard]] virtual double wavenumber() const = 0;
+};
+
+/// Non-dimensional principal-value integral of the deep-water wave part and its derivatives:
+/// f(X, Y) = PV ∫_0^∞ e^{-uY} J0(uX) / (u − 1) du, X >= 0, Y >= 0 (not both 0).
+struct DeepWaterIntegral {
+  double f, f_X, f_Y;
+};
+[[nodiscard]] DeepWaterIntegral deep_water_integral(double X, double Y);
+
+/// Deep-water wave part at K = ω²/g [1/m].
+[[nodiscard]] std::unique_ptr<WaveGreenFunction> make_deep_water_green(double K);
+/// Finite-depth wave part at K = ω²/g [1/m] and depth h [m].
+[[nodiscard]] std::unique_ptr<WaveGreenFunction> make_finite_depth_green(double K, double h);
+
+/// Propagating wavenumber k with k tanh(k h) = K (h = +inf gives K) [1/m].
+[[nodiscard]] double wavenumber_from_deep(double K, double h);
+
+}  // namespace tethys::bem
