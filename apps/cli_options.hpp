@@ -1,0 +1,76 @@
+// Command-line parsing of the `tethys` program (DESIGN.md, "The command line"), kept apart from
+// main() so each flag and each error message can be tested without running the program.
+#pragma once
+
+#include <array>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tethys::cli {
+
+/// The subcommands of DESIGN.md.
+enum class Command { none, help, version, solve, mesh, analyse, demo };
+
+/// Symmetry planes named with --symmetry, as WAMIT's ISX/ISY: x = the body is symmetric about the
+/// plane x = 0, y = about y = 0.
+struct Symmetry {
+  bool x{false};
+  bool y{false};
+};
+
+/// `tethys solve` flags after parsing; every value already checked for range.
+struct SolveOptions {
+  std::string mesh;                 ///< --mesh FILE (required)
+  std::string out;                  ///< --out DIR (required)
+  std::vector<double> omega;        ///< wave frequencies [rad/s], > 0, in the order given
+  std::vector<double> heading_deg{0.0};  ///< wave headings [deg] (direction of propagation)
+  double depth{std::numeric_limits<double>::infinity()};  ///< water depth [m]; inf = deep water
+  double rho{1025.0};               ///< water density [kg/m^3]
+  std::optional<double> g;          ///< --g [m/s^2]; unset: the mesh file's GRAV, else 9.80665
+  int threads{0};                   ///< OpenMP threads; 0 = all cores
+  bool lid{false};                  ///< --lid (irregular-frequency removal)
+  std::optional<Symmetry> symmetry; ///< --symmetry; unset: none asked for
+  std::array<double, 3> reference_point{0.0, 0.0, 0.0};  ///< --ref X,Y,Z [m]
+};
+
+/// What the command line asks for. `topic` is the subcommand whose help was asked
+/// (`tethys solve --help`), or none for the general help.
+struct Invocation {
+  Command command{Command::none};
+  Command topic{Command::none};
+  SolveOptions solve;
+  std::vector<std::string> positional;  ///< MODEL.yaml and the like, for the commands that take them
+};
+
+/// Default --omega: 0.1 to 3.0 rad/s in steps of 0.1 (periods 2.1 to 63 s, the range WAMIT users
+/// run for floating platforms).
+inline constexpr const char* default_omega = "0.1:3.0:0.1";
+
+/// Parses argv[1..] (without the program name). Throws tethys::InputError with one line, without
+/// the "tethys: " prefix, for an unknown command or flag (with a did-you-mean hint), a missing or
+/// malformed value, or a value out of range. Does not look at files.
+[[nodiscard]] Invocation parse(const std::vector<std::string>& args);
+
+/// Frequencies from `FROM:TO:STEP` (TO included when it falls on the grid, to 1e-9 of a step) or
+/// `w1,w2,...`; each > 0 and finite. Throws InputError naming `flag`.
+[[nodiscard]] std::vector<double> parse_omega(const std::string& text, const std::string& flag = "--omega");
+
+/// A comma-separated list of finite numbers; throws InputError naming `flag`.
+[[nodiscard]] std::vector<double> parse_list(const std::string& text, const std::string& flag);
+
+/// One finite number, the whole of `text`; throws InputError naming `flag`.
+[[nodiscard]] double parse_number(const std::string& text, const std::string& flag);
+
+/// The closest of `candidates` to `word` by edit distance, if it is close enough to be a typo.
+[[nodiscard]] std::optional<std::string> did_you_mean(const std::string& word,
+                                                      const std::vector<std::string>& candidates);
+
+/// Usage text: the general one (topic none) or that of one command.
+[[nodiscard]] std::string usage(Command topic = Command::none);
+
+/// The command's name as typed on the command line ("solve", ...).
+[[nodiscard]] std::string command_name(Command command);
+
+}  // namespace tethys::cli

@@ -1,0 +1,230 @@
+// The `tethys` program (DESIGN.md, "The command line"): parses flags and calls the libraries.
+// Bad input: one line "tethys: ..." on standard error and exit status 2; other failures exit 1.
+#include "apps/cli_options.hpp"
+
+#include "bem/solver.hpp"
+#include "io/mesh_readers.hpp"
+#include "io/wamit_writer.hpp"
+#include "mesher/errors.hpp"
+#include "mesher/mesh_checks.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace tethys;
+
+constexpr int exit_bad_input = 2;
+constexpr int exit_failure = 1;
+constexpr double standard_gravity = 9.80665;  // [m/s^2]
+
+void say(const std::string& line) { std::fprintf(stderr, "tethys: %s\n", line.c_str()); }
+
+std::string fixed(double value, int decimals) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  return buffer;
+}
+
+std::string general(double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%g", value);
+  return buffer;
+}
+
+/// "4.8 s", "12.5 min", "2.3 h".
+std::string duration(double seconds) {
+  if (seconds < 120) return fixed(seconds, 1) + " s";
+  if (seconds < 7200) return fixed(seconds / 60, 1) + " min";
+  return fixed(seconds / 3600, 1) + " h";
+}
+
+/// Bytes in binary units ("73.2 MiB").
+std::string bytes(double value) {
+  if (value < 1024.0 * 1024.0) return fixed(value / 1024.0, 1) + " KiB";
+  if (value < 1024.0 * 1024.0 * 1024.0) return fixed(value / (1024.0 * 1024.0), 1) + " MiB";
+  return fixed(value / (1024.0 * 1024.0 * 1024.0), 2) + " GiB";
+}
+
+/// Progress on standard error: one bar redrawn in place on a terminal, plain lines otherwise
+/// (logs, CI), as DESIGN.md asks.
+class Progress final {
+ public:
+  explicit Progress(std::size_t total) : total_(total), terminal_(isatty(fileno(stderr)) == 1) {}
+
+  void done(std::size_t count, double omega) {
+    const double elapsed = seconds_since_start();
+    const double remaining = elapsed / static_cast<double>(count) * static_cast<double>(total_ - count);
+    char counts[64];  // snprintf rather than string operator+, which trips GCC 12's -Wrestrict here
+    std::snprintf(counts, sizeof counts, "(%zu/%zu)", count, total_);
+    const std::string times = "elapsed " + duration(elapsed) + ", remaining " + duration(remaining);
+    if (!terminal_) {
+      std::fprintf(stderr, "tethys: solved omega = %s rad/s %s, %s\n", general(omega).c_str(), counts,
+                   times.c_str());
+      return;
+    }
+    constexpr int width = 30;
+    const int filled = static_cast<int>(width * count / total_);
+    const std::string bar = std::string(static_cast<std::size_t>(filled), '#') +
+                            std::string(static_cast<std::size_t>(width - filled), '.');
+    // \r and a trailing clear-to-end-of-line redraw the same line.
+    std::fprintf(stderr, "\rtethys: [%s] %s omega = %s rad/s, %s\033[K", bar.c_str(), counts,
+                 general(omega).c_str(), times.c_str());
+    if (count == total_) std::fputc('\n', stderr);
+    std::fflush(stderr);
+  }
+
+  /// Ends a half-drawn bar before another message.
+  void interrupt() const {
+    if (terminal_) std::fputc('\n', stderr);
+  }
+
+  [[nodiscard]] double seconds_since_start() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  std::size_t total_;
+  bool terminal_;
+  std::chrono::steady_clock::time_point start_{std::chrono::steady_clock::now()};
+};
+
+/// The symmetry asked for must be one the mesh file declares (ISX/ISY); the solve uses the full
+/// mesh either way until the symmetric solver exists.
+bool check_symmetry(const cli::Symmetry& asked, const io::MeshFile& file, const std::string& path) {
+  const bool has_x = file.isx || file.mesh.symmetric_about_yz;
+  const bool has_y = file.isy || file.mesh.symmetric_about_xz;
+  if (asked.x && !has_x) {
+    say("--symmetry: " + path + " is not marked symmetric about x = 0 (ISX = 0); use --symmetry none");
+    return false;
+  }
+  if (asked.y && !has_y) {
+    say("--symmetry: " + path + " is not marked symmetric about y = 0 (ISY = 0); use --symmetry none");
+    return false;
+  }
+  if (asked.x || asked.y) {
+    say("note: the symmetry is checked but not yet used; the full mesh of " +
+        std::to_string(file.mesh.size()) + " panels is solved");
+  }
+  return true;
+}
+
+int solve(const cli::SolveOptions& options) {
+  if (options.lid) {
+    say("--lid (irregular-frequency removal) is not yet supported; it comes with the mesher's waterplane lids");
+    return exit_bad_input;
+  }
+
+  io::MeshFile file;
+  try {
+    file = io::read_mesh(options.mesh);
+  } catch (const InputError& error) {
+    say(error.what());
+    return exit_bad_input;
+  } catch (const std::exception& error) {
+    say("cannot read mesh " + options.mesh + ": " + error.what());
+    return exit_bad_input;
+  }
+  if (options.symmetry && !check_symmetry(*options.symmetry, file, options.mesh)) return exit_bad_input;
+  const PanelMesh& mesh = file.mesh;
+
+  try {
+    MeshCheckOptions check_options;
+    check_options.depth = options.depth;  // a sea bed above the keel is an error there
+    for (const std::string& warning : check_mesh(mesh, check_options)) {
+      say("warning: " + warning);
+    }
+  } catch (const InputError& error) {
+    say(error.what());
+    return exit_bad_input;
+  }
+
+  bem::Environment environment;
+  environment.rho = options.rho;
+  environment.g = options.g ? *options.g
+                            : (std::isfinite(file.gravity) && file.gravity > 0 ? file.gravity : standard_gravity);
+  environment.depth = options.depth;
+  const double ulen = std::isfinite(file.ulen) && file.ulen > 0 ? file.ulen : 1.0;
+  const std::string name =
+      mesh.name.empty() ? std::filesystem::path(options.mesh).stem().string() : mesh.name;
+
+  const std::size_t n = mesh.size();
+  say("mesh " + name + ": " + std::to_string(n) + " panels; the solver needs about " +
+      bytes(48.0 * static_cast<double>(n) * static_cast<double>(n)) +
+      " (2 complex and 2 real N x N matrices)");
+
+  Progress* progress = nullptr;
+  try {
+    io::WamitWriter writer(options.out, name, environment, options.heading_deg, ulen);
+    bem::SolverOptions solver_options;
+    solver_options.threads = options.threads;
+    solver_options.reference_point =
+        Vec3(options.reference_point[0], options.reference_point[1], options.reference_point[2]);
+    bem::BemSolver solver(mesh, environment, solver_options);
+    writer.write_hydrostatics(solver.hydrostatics());
+
+    say("solving " + std::to_string(options.omega.size()) + " frequencies x " +
+        std::to_string(options.heading_deg.size()) + " headings, depth " +
+        (environment.infinite_depth() ? std::string("inf") : general(environment.depth) + " m") +
+        ", rho = " + general(environment.rho) + " kg/m^3, g = " + general(environment.g) + " m/s^2");
+    Progress bar(options.omega.size());
+    progress = &bar;
+    for (std::size_t k = 0; k < options.omega.size(); ++k) {
+      writer.write(solver.solve(options.omega[k], options.heading_deg));
+      bar.done(k + 1, options.omega[k]);
+    }
+    progress = nullptr;
+    say("wrote " + writer.path("1").string() + ", .2, .3, .hst in " + duration(bar.seconds_since_start()));
+  } catch (const InputError& error) {
+    if (progress) progress->interrupt();
+    say(error.what());
+    return exit_bad_input;
+  } catch (const std::exception& error) {
+    if (progress) progress->interrupt();
+    say(std::string("error: ") + error.what());
+    return exit_failure;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const cli::Invocation invocation = cli::parse(std::vector<std::string>(argv + 1, argv + argc));
+    switch (invocation.command) {
+      case cli::Command::help:
+        std::fputs(cli::usage(invocation.topic).c_str(), stdout);
+        return 0;
+      case cli::Command::version:
+        std::puts("tethys 0.1");
+        return 0;
+      case cli::Command::solve:
+        return solve(invocation.solve);
+      case cli::Command::mesh:
+      case cli::Command::analyse:
+      case cli::Command::demo:
+        say("'" + cli::command_name(invocation.command) +
+            "' is not available yet (it comes with the mesher/motion issues)");
+        return exit_bad_input;
+      case cli::Command::none:
+        break;
+    }
+    say("no command given; see 'tethys --help'");
+    return exit_bad_input;
+  } catch (const InputError& error) {
+    say(error.what());
+    return exit_bad_input;
+  } catch (const std::exception& error) {
+    say(std::string("error: ") + error.what());
+    return exit_failure;
+  }
+}
