@@ -11,7 +11,7 @@ namespace tethys::bem {
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 
 struct Hydrostatics {
-  double volume{0};             ///< displaced volume [m^3] (mean of the x, y, z divergence estimates)
+  double volume{0};             ///< displaced volume [m^3]: the z estimate ∫ z n_z dS (lid-independent)
   Vec3 volume_xyz{Vec3::Zero()};///< the three estimates ∫x n_x, ∫y n_y, ∫z n_z [m^3]; unequal = open mesh
   Vec3 centre_of_buoyancy{Vec3::Zero()};  ///< [m], global axes
   double waterplane_area{0};    ///< [m^2]
