@@ -1,0 +1,389 @@
+// GDF, NEMOH and assimp (STL/OBJ/PLY) mesh readers (see mesh_readers.hpp).
+#include "io/mesh_readers.hpp"
+
+#include "mesher/errors.hpp"
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <string_view>
+#include <unordered_map>
+
+namespace tethys::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+// ----- text files as numbered lines of tokens -----
+
+struct Token {
+  std::string text;
+  int line;  // 1-based
+};
+
+struct TextFile {
+  std::string path;
+  std::vector<std::string> lines;
+
+  [[nodiscard]] std::string at(int line) const { return path + ":" + std::to_string(line) + ": "; }
+};
+
+void require_regular_file(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError(path + ": no such file");
+  if (!fs::is_regular_file(path, ec)) throw InputError(path + ": not a regular file");
+}
+
+TextFile read_lines(const std::string& path) {
+  require_regular_file(path);
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open the file");
+  TextFile file{path, {}};
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();  // files written on Windows
+    file.lines.push_back(line);
+  }
+  if (in.bad()) throw InputError(path + ": reading the file failed");
+  return file;
+}
+
+// Fortran list-directed input separates values by blanks or commas.
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::string current;
+  for (char c : line) {
+    if (std::isspace(static_cast<unsigned char>(c)) || c == ',') {
+      if (!current.empty()) out.push_back(std::move(current));
+      current.clear();
+    } else {
+      current.push_back(c);
+    }
+  }
+  if (!current.empty()) out.push_back(std::move(current));
+  return out;
+}
+
+// A whole token as a double; accepts a leading '+' and Fortran's D exponent (1.0D+02). NaN and
+// infinity parse (the caller rejects them with a better message).
+std::optional<double> parse_double(std::string token) {
+  if (!token.empty() && token.front() == '+') token.erase(0, 1);
+  for (char& c : token) {
+    if (c == 'D' || c == 'd') c = 'E';
+  }
+  double value = 0;
+  const char* end = token.data() + token.size();
+  const auto [ptr, ec] = std::from_chars(token.data(), end, value);
+  if (ec != std::errc() || ptr != end || token.empty()) return std::nullopt;
+  return value;
+}
+
+std::optional<long long> parse_integer(const std::string& token) {
+  long long value = 0;
+  const char* begin = token.data() + (!token.empty() && token.front() == '+' ? 1 : 0);
+  const char* end = token.data() + token.size();
+  const auto [ptr, ec] = std::from_chars(begin, end, value);
+  if (ec != std::errc() || ptr != end || begin == end) return std::nullopt;
+  return value;
+}
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+// First `count` tokens of line `line` (1-based) as doubles, or an InputError saying what was expected.
+std::vector<double> header_numbers(const TextFile& file, int line, std::size_t count, const std::string& what) {
+  if (static_cast<int>(file.lines.size()) < line) {
+    throw InputError(file.at(line) + "expected " + what + ", found the end of the file");
+  }
+  const std::vector<std::string> tokens = split(file.lines[line - 1]);
+  if (tokens.size() < count) {
+    throw InputError(file.at(line) + "expected " + what + ", found " + quoted(file.lines[line - 1]));
+  }
+  std::vector<double> values;
+  for (std::size_t k = 0; k < count; ++k) {
+    const auto v = parse_double(tokens[k]);
+    if (!v || !std::isfinite(*v)) {
+      throw InputError(file.at(line) + "expected " + what + ", " + quoted(tokens[k]) + " is not a finite number");
+    }
+    values.push_back(*v);
+  }
+  return values;
+}
+
+bool parse_flag(const TextFile& file, int line, double value, const char* name) {
+  if (value != 0.0 && value != 1.0) {
+    throw InputError(file.at(line) + name + " must be 0 or 1, got " + std::to_string(value));
+  }
+  return value == 1.0;
+}
+
+// make_panel with its std::invalid_argument turned into a located InputError.
+Panel located_panel(const std::vector<Vec3>& vertices, const std::string& where, long long panel_number) {
+  for (const Vec3& v : vertices) {
+    if (!v.allFinite()) {
+      throw InputError(where + "panel " + std::to_string(panel_number) + " has a non-finite (NaN or infinite) coordinate");
+    }
+  }
+  try {
+    return make_panel(vertices);
+  } catch (const std::invalid_argument&) {
+    throw InputError(where + "panel " + std::to_string(panel_number) + " has fewer than 3 distinct vertices");
+  }
+}
+
+// Appends the mirror images: about x = 0 first, then about y = 0 (so both flags give 4 quarters).
+void expand_symmetry(MeshFile& result) {
+  if (result.isx) append(result.mesh, mirrored(result.mesh, 0));
+  if (result.isy) append(result.mesh, mirrored(result.mesh, 1));
+  result.mesh.symmetric_about_yz = result.isx;
+  result.mesh.symmetric_about_xz = result.isy;
+}
+
+std::string stem(const std::string& path) { return fs::path(path).stem().string(); }
+
+// ----- assimp: welding by position -----
+
+// Welds points closer than `tolerance` (a hash grid with cells of that size, searching the 27
+// neighbouring cells), so that coincident STL vertices become bit-identical.
+class Welder {
+ public:
+  explicit Welder(double tolerance) : tol_(tolerance) {}
+
+  Vec3 weld(const Vec3& p) {
+    const std::array<long long, 3> c = cell(p);
+    for (long long dx = -1; dx <= 1; ++dx) {
+      for (long long dy = -1; dy <= 1; ++dy) {
+        for (long long dz = -1; dz <= 1; ++dz) {
+          const auto it = cells_.find(key({c[0] + dx, c[1] + dy, c[2] + dz}));
+          if (it == cells_.end()) continue;
+          for (const Vec3& q : it->second) {
+            if ((q - p).norm() <= tol_) return q;
+          }
+        }
+      }
+    }
+    cells_[key(c)].push_back(p);
+    return p;
+  }
+
+ private:
+  std::array<long long, 3> cell(const Vec3& p) const {
+    return {static_cast<long long>(std::floor(p.x() / tol_)), static_cast<long long>(std::floor(p.y() / tol_)),
+            static_cast<long long>(std::floor(p.z() / tol_))};
+  }
+  static std::uint64_t key(const std::array<long long, 3>& c) {
+    // Hash collisions only put far points in one bucket; the distance test keeps welding exact.
+    return static_cast<std::uint64_t>(c[0]) * 73856093ULL ^ static_cast<std::uint64_t>(c[1]) * 19349663ULL ^
+           static_cast<std::uint64_t>(c[2]) * 83492791ULL;
+  }
+  double tol_;
+  std::unordered_map<std::uint64_t, std::vector<Vec3>> cells_;
+};
+
+std::string one_line(std::string text) {
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  std::replace(text.begin(), text.end(), '\r', ' ');
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
+
+}  // namespace
+
+MeshFile read_gdf(const std::string& path) {
+  const TextFile file = read_lines(path);
+  MeshFile result;
+  const std::vector<double> scales = header_numbers(file, 2, 2, "ULEN GRAV");
+  result.ulen = scales[0];
+  result.gravity = scales[1];
+  if (result.ulen <= 0) throw InputError(file.at(2) + "ULEN must be positive");
+  if (result.gravity <= 0) throw InputError(file.at(2) + "GRAV must be positive");
+  const std::vector<double> flags = header_numbers(file, 3, 2, "ISX ISY");
+  result.isx = parse_flag(file, 3, flags[0], "ISX");
+  result.isy = parse_flag(file, 3, flags[1], "ISY");
+  if (file.lines.size() < 4) throw InputError(file.at(4) + "expected NPAN, found the end of the file");
+  const std::vector<std::string> npan_tokens = split(file.lines[3]);
+  const auto npan = npan_tokens.empty() ? std::nullopt : parse_integer(npan_tokens[0]);
+  if (!npan || *npan <= 0) {
+    throw InputError(file.at(4) + "NPAN must be a positive integer, found " + quoted(file.lines[3]));
+  }
+
+  // After line 4 the vertices are a stream of numbers in any line layout (Fortran list-directed).
+  std::vector<Token> tokens;
+  for (std::size_t i = 4; i < file.lines.size() && tokens.size() < static_cast<std::size_t>(12 * *npan); ++i) {
+    for (std::string& t : split(file.lines[i])) tokens.push_back({std::move(t), static_cast<int>(i + 1)});
+  }
+  result.mesh.name = stem(path);
+  const int last_line = static_cast<int>(file.lines.size());
+  for (long long panel = 1; panel <= *npan; ++panel) {
+    const std::size_t first = static_cast<std::size_t>(12 * (panel - 1));
+    const std::size_t available = tokens.size() > first ? std::min<std::size_t>(12, tokens.size() - first) : 0;
+    if (available < 12) {
+      throw InputError(file.at(last_line) + "expected 12 vertex coordinates for panel " + std::to_string(panel) +
+                       ", found " + std::to_string(available) + " (file ends; NPAN = " + std::to_string(*npan) + ")");
+    }
+    std::vector<Vec3> vertices(4);
+    for (std::size_t k = 0; k < 12; ++k) {
+      const Token& t = tokens[first + k];
+      const auto v = parse_double(t.text);
+      if (!v) {
+        throw InputError(file.at(t.line) + "panel " + std::to_string(panel) + ": " + quoted(t.text) +
+                         " is not a number");
+      }
+      if (!std::isfinite(*v)) {
+        throw InputError(file.at(t.line) + "panel " + std::to_string(panel) + " has a non-finite coordinate " +
+                         quoted(t.text));
+      }
+      vertices[k / 3][static_cast<Eigen::Index>(k % 3)] = *v;
+    }
+    result.mesh.add(located_panel(vertices, file.at(tokens[first + 11].line), panel));
+  }
+  expand_symmetry(result);
+  return result;
+}
+
+MeshFile read_nemoh(const std::string& path) {
+  const TextFile file = read_lines(path);
+  MeshFile result;
+  const std::vector<double> header = header_numbers(file, 1, 2, "'2 ISYM'");
+  result.isy = parse_flag(file, 1, header[1], "ISYM");
+  result.mesh.name = stem(path);
+
+  // A section ends at a line whose first value is 0 (NEMOH writes `0 0. 0. 0.` and `0 0 0 0`).
+  auto is_terminator = [](const std::vector<std::string>& tokens) {
+    const auto first = parse_double(tokens.front());
+    return first && *first == 0.0;
+  };
+  std::unordered_map<long long, Vec3> nodes;
+  std::size_t i = 1;
+  bool nodes_closed = false;
+  for (; i < file.lines.size(); ++i) {
+    const std::vector<std::string> tokens = split(file.lines[i]);
+    const int line = static_cast<int>(i + 1);
+    if (tokens.empty()) continue;
+    if (is_terminator(tokens)) {
+      nodes_closed = true;
+      ++i;
+      break;
+    }
+    if (tokens.size() < 4) {
+      throw InputError(file.at(line) + "expected a node line 'id x y z', found " + quoted(file.lines[i]));
+    }
+    const auto id = parse_integer(tokens[0]);
+    if (!id || *id <= 0) throw InputError(file.at(line) + "node id " + quoted(tokens[0]) + " is not a positive integer");
+    Vec3 p;
+    for (int k = 0; k < 3; ++k) {
+      const auto v = parse_double(tokens[k + 1]);
+      if (!v) throw InputError(file.at(line) + "node " + std::to_string(*id) + ": " + quoted(tokens[k + 1]) + " is not a number");
+      if (!std::isfinite(*v)) throw InputError(file.at(line) + "node " + std::to_string(*id) + " has a non-finite coordinate");
+      p[k] = *v;
+    }
+    if (!nodes.emplace(*id, p).second) throw InputError(file.at(line) + "node " + std::to_string(*id) + " is defined twice");
+  }
+  if (!nodes_closed) {
+    throw InputError(file.at(static_cast<int>(file.lines.size())) +
+                     "the node list does not end with a line '0 0 0 0' (file ends)");
+  }
+  long long panel = 0;
+  for (; i < file.lines.size(); ++i) {
+    const std::vector<std::string> tokens = split(file.lines[i]);
+    const int line = static_cast<int>(i + 1);
+    if (tokens.empty()) continue;
+    if (is_terminator(tokens)) break;
+    ++panel;
+    if (tokens.size() < 3) {
+      throw InputError(file.at(line) + "panel " + std::to_string(panel) + ": expected 4 node ids, found " +
+                       quoted(file.lines[i]));
+    }
+    std::vector<Vec3> vertices;
+    for (std::size_t k = 0; k < std::min<std::size_t>(4, tokens.size()); ++k) {
+      const auto id = parse_integer(tokens[k]);
+      if (!id) throw InputError(file.at(line) + "panel " + std::to_string(panel) + ": node id " + quoted(tokens[k]) + " is not an integer");
+      const auto it = nodes.find(*id);
+      if (it == nodes.end()) {
+        throw InputError(file.at(line) + "panel " + std::to_string(panel) + " refers to node " + std::to_string(*id) +
+                         ", which is not defined");
+      }
+      vertices.push_back(it->second);
+    }
+    result.mesh.add(located_panel(vertices, file.at(line), panel));
+  }
+  if (panel == 0) throw InputError(file.at(static_cast<int>(std::min(i + 1, file.lines.size()))) + "the file has no panels");
+  expand_symmetry(result);
+  return result;
+}
+
+MeshFile read_triangle_mesh(const std::string& path) {
+  require_regular_file(path);
+  Assimp::Importer importer;
+  // PreTransformVertices bakes node transforms (OBJ groups, PLY) into global coordinates.
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);
+  if (scene == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0 || scene->mNumMeshes == 0) {
+    const std::string why = one_line(importer.GetErrorString());
+    throw InputError(path + ": cannot read the mesh" + (why.empty() ? std::string(" (no geometry)") : ": " + why));
+  }
+  // Weld tolerance relative to the model size: far below any panel, far above float round-off of
+  // the coordinates STL stores.
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+      const Vec3 p(mesh->mVertices[v].x, mesh->mVertices[v].y, mesh->mVertices[v].z);
+      if (!p.allFinite()) throw InputError(path + ": vertex " + std::to_string(v + 1) + " has a non-finite coordinate");
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+  }
+  const double size = (hi - lo).norm();
+  Welder welder(size > 0 ? 1e-9 * size : 1e-12);
+
+  MeshFile result;
+  result.mesh.name = stem(path);
+  long long face_number = 0;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices < 3) continue;  // points and lines are not surface
+      ++face_number;
+      if (face.mNumIndices > 4) {
+        throw InputError(path + ": face " + std::to_string(face_number) + " has " + std::to_string(face.mNumIndices) +
+                         " vertices (3 or 4 expected)");
+      }
+      std::vector<Vec3> vertices;
+      for (unsigned k = 0; k < face.mNumIndices; ++k) {
+        const aiVector3D& a = mesh->mVertices[face.mIndices[k]];
+        vertices.push_back(welder.weld(Vec3(a.x, a.y, a.z)));
+      }
+      try {
+        result.mesh.add(make_panel(vertices));
+      } catch (const std::invalid_argument&) {
+        throw InputError(path + ": face " + std::to_string(face_number) + " has fewer than 3 distinct vertices");
+      }
+    }
+  }
+  if (result.mesh.size() == 0) throw InputError(path + ": the file has no triangles or quadrilaterals");
+  return result;
+}
+
+MeshFile read_mesh(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext == ".gdf") return read_gdf(path);
+  if (ext == ".dat" || ext == ".nemoh") return read_nemoh(path);
+  if (ext == ".stl" || ext == ".obj" || ext == ".ply") return read_triangle_mesh(path);
+  throw InputError(path + ": unknown mesh format '" + ext + "' (expected .gdf, .dat, .nemoh, .stl, .obj or .ply)");
+}
+
+}  // namespace tethys::io
