@@ -36,6 +36,11 @@ struct FrequencyResult {
   std::vector<Vec6c> excitation_haskind;
   /// Froude–Krylov part alone (incident-wave pressure), per heading.
   std::vector<Vec6c> froude_krylov;
+  /// Radiation potentials φ_j per unit body velocity at the panel centroids, N × 6 [m²/s per m/s]
+  /// (rotations per rad/s); the hybrid stage integrates them member by member.
+  Eigen::MatrixXcd radiation_potential;
+  /// Total diffraction potential φ_I + φ_S per unit wave amplitude at the centroids, N × headings.
+  Eigen::MatrixXcd diffraction_potential;
 };
 
 /// A whole run: inputs that define it and the per-frequency results in solve order.
