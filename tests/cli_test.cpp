@@ -185,14 +185,14 @@ TEST(CliParse, DidYouMean) {
 
 // ---- end-to-end: the program itself, with bad input only -----------------------------------
 
-struct Run {
+struct RunResult {
   int status{-1};
   std::string output;  ///< standard error (standard output is discarded)
 };
 
-Run run_tethys(const std::string& args) {
+RunResult run_tethys(const std::string& args) {
   const std::string command = std::string("'") + TETHYS_BINARY + "' " + args + " 2>&1 >/dev/null";
-  Run run;
+  RunResult run;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return run;
   char buffer[4096];
@@ -204,7 +204,7 @@ Run run_tethys(const std::string& args) {
 
 /// Exit status 2 and exactly one line "tethys: ..." containing `expected`.
 void expect_one_line_error(const std::string& args, const std::string& expected) {
-  const Run run = run_tethys(args);
+  const RunResult run = run_tethys(args);
   EXPECT_EQ(run.status, 2) << "tethys " << args << "\n" << run.output;
   EXPECT_EQ(run.output.rfind("tethys: ", 0), 0u) << run.output;
   EXPECT_EQ(std::count(run.output.begin(), run.output.end(), '\n'), 1) << "one line, got:\n" << run.output;
@@ -273,7 +273,7 @@ TEST(CliRun, UnreadableMeshFile) {
 TEST(CliRun, DepthAboveTheKeelIsRejected) {
   const fs::path dir = scratch("depth");
   const fs::path mesh = write_box_gdf(dir);
-  const Run run = run_tethys("solve --mesh '" + mesh.string() + "' --out '" + (dir / "out").string() + "' --depth 0.5");
+  const RunResult run = run_tethys("solve --mesh '" + mesh.string() + "' --out '" + (dir / "out").string() + "' --depth 0.5");
   EXPECT_EQ(run.status, 2) << run.output;
   ASSERT_FALSE(run.output.empty());
   // The last line is the error (check_mesh's warnings, if any, come before it as warnings).
@@ -293,7 +293,7 @@ TEST(CliRun, OutputDirectoryThatIsAFile) {
   const fs::path dir = scratch("outfile");
   const fs::path mesh = write_box_gdf(dir);
   std::ofstream(dir / "taken") << "x";
-  const Run run = run_tethys("solve --mesh '" + mesh.string() + "' --out '" + (dir / "taken").string() + "'");
+  const RunResult run = run_tethys("solve --mesh '" + mesh.string() + "' --out '" + (dir / "taken").string() + "'");
   EXPECT_EQ(run.status, 2) << run.output;
   EXPECT_NE(run.output.find("cannot create output directory"), std::string::npos) << run.output;
 }

@@ -130,9 +130,9 @@ TEST(WamitWriter, AddedMassAndDampingNonDimensionalAndZerosOmitted) {
     expect_printed(v[4], r.radiation_damping(i - 1, j - 1) / (scale * omega), "Bbar" + what);
   }
   // The round numbers themselves: Abar55 = 5.5 with L^5, Bbar15 = 0.125 with L^4.
-  EXPECT_DOUBLE_EQ(rows[{5, 5}][3], 5.5);
-  EXPECT_DOUBLE_EQ(rows[{1, 5}][3], -0.75);
-  EXPECT_DOUBLE_EQ(rows[{1, 5}][4], 0.125);
+  EXPECT_DOUBLE_EQ(rows[std::make_pair(5, 5)][3], 5.5);
+  EXPECT_DOUBLE_EQ(rows[std::make_pair(1, 5)][3], -0.75);
+  EXPECT_DOUBLE_EQ(rows[std::make_pair(1, 5)][4], 0.125);
   // WAMIT's columns: E14.6 period, 2 I6, 2 E14.6; I outer, J inner.
   EXPECT_EQ(lines.front(), "  1.256637E+01     1     1  1.100000E+00  2.500000E-01");
   EXPECT_EQ(lines[1], "  1.256637E+01     1     5 -7.500000E-01  1.250000E-01");
