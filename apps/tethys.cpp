@@ -40,6 +40,11 @@ std::string general(double value) {
   return buffer;
 }
 
+/// "1 heading", "3 headings".
+std::string counted(std::size_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
 /// "4.8 s", "12.5 min", "2.3 h".
 std::string duration(double seconds) {
   if (seconds < 120) return fixed(seconds, 1) + " s";
@@ -171,8 +176,8 @@ int solve(const cli::SolveOptions& options) {
     bem::BemSolver solver(mesh, environment, solver_options);
     writer.write_hydrostatics(solver.hydrostatics());
 
-    say("solving " + std::to_string(options.omega.size()) + " frequencies x " +
-        std::to_string(options.heading_deg.size()) + " headings, depth " +
+    say("solving " + counted(options.omega.size(), "frequency", "frequencies") + " x " +
+        counted(options.heading_deg.size(), "heading", "headings") + ", depth " +
         (environment.infinite_depth() ? std::string("inf") : general(environment.depth) + " m") +
         ", rho = " + general(environment.rho) + " kg/m^3, g = " + general(environment.g) + " m/s^2");
     Progress bar(options.omega.size());
