@@ -7,6 +7,7 @@
 #include "apps/cli_options.cpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <sys/wait.h>
 
 #include <cmath>
@@ -212,7 +213,7 @@ void expect_one_line_error(const std::string& args, const std::string& expected)
 }
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("tethys_cli_test_" + name);
+  const fs::path dir = fs::temp_directory_path() / ("tethys_cli_test_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

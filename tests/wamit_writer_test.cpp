@@ -5,6 +5,7 @@
 #include "mesher/errors.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <complex>
@@ -33,7 +34,7 @@ constexpr double g = 10.0;
 constexpr double ulen = 2.0;
 
 fs::path fresh_directory(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("tethys_wamit_test_" + name);
+  const fs::path dir = fs::temp_directory_path() / ("tethys_wamit_test_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(dir);
   return dir;
 }
