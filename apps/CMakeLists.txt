@@ -1,3 +1,6 @@
-file(GLOB TETHYS_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(tethys ${TETHYS_APP_SOURCES})
-target_link_libraries(tethys PRIVATE tethys_io tethys_bem tethys_mesher)
+# The option parser is a library so the tests can check it without running the program.
+add_library(tethys_cli STATIC cli_options.cpp)
+target_include_directories(tethys_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tethys_cli PUBLIC tethys_mesher)
+add_executable(tethys tethys.cpp)
+target_link_libraries(tethys PRIVATE tethys_cli tethys_io tethys_bem tethys_mesher)

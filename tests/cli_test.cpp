@@ -1,10 +1,8 @@
 // The `tethys` command line: the option parser (ranges, lists, defaults, each error message) and
 // end-to-end runs of the program with bad input (exit status 2, exactly one line on stderr).
 // No test here runs a real solve.
-//
-// The parser lives in apps/, which builds only the executable; its one source is compiled into
-// this test binary directly so that it can be tested apart from main().
-#include "apps/cli_options.cpp"
+#include "apps/cli_options.hpp"
+#include "mesher/errors.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

@@ -71,7 +71,8 @@ INSTANTIATE_TEST_SUITE_P(Grid, DeepWaterIntegralTest,
                                            Point{0.1, 0.1}, Point{0.3, 1.0}, Point{1.0, 0.05}, Point{1.0, 1.0},
                                            Point{2.5, 0.4}, Point{3.0, 5.0}, Point{6.0, 0.2}, Point{10.0, 1.0},
                                            Point{11.9, 0.3}, Point{12.1, 0.3}, Point{20.0, 3.0}, Point{40.0, 0.1},
-                                           Point{0.5, 15.0}, Point{5.0, 30.0}, Point{0.05, 45.0}));
+                                           Point{0.5, 15.0}, Point{5.0, 30.0}, Point{0.05, 45.0}),
+                         [](const ::testing::TestParamInfo<Point>& info) { return "point" + std::to_string(info.index); });
 
 // Struve functions against their integral representation H_n(x) = (2(x/2)^n / (√π Γ(n+1/2)))
 // ∫_0^{π/2} sin(x cos θ) sin^{2n} θ dθ (A&S 12.1.7), on both sides of the series/asymptotic switch.
@@ -145,7 +146,8 @@ INSTANTIATE_TEST_SUITE_P(Cases, FiniteDepthGreenTest,
                          ::testing::Values(DepthCase{1.0, 2.0, 0.3, -0.4, -0.6}, DepthCase{1.0, 2.0, 0.9, -1.9, -1.8},
                                            DepthCase{0.2, 3.0, 0.0, -0.5, -1.0}, DepthCase{0.05, 10.0, 2.0, -1.0, -8.0},
                                            DepthCase{2.0, 5.0, 1.0, -0.2, -0.3}, DepthCase{1.0, 2.0, 1.5, -0.5, -1.2},
-                                           DepthCase{1.0, 2.0, 4.0, -1.0, -1.5}, DepthCase{0.5, 30.0, 5.0, -1.0, -2.0}));
+                                           DepthCase{1.0, 2.0, 4.0, -1.0, -1.5}, DepthCase{0.5, 30.0, 5.0, -1.0, -2.0}),
+                         [](const ::testing::TestParamInfo<DepthCase>& info) { return "case" + std::to_string(info.index); });
 
 // The integral form (R < h/2) and the eigenfunction series (R >= h/2) meet continuously, with
 // derivatives; and the boundary conditions hold: ∂G/∂z = K G at z = 0, ∂G/∂z = 0 at z = −h.
