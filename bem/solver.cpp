@@ -25,6 +25,9 @@
 #include <complex>
 #include <numbers>
 #include <sstream>
+#include <unordered_map>
+#include <array>
+#include <fstream>
 
 namespace tethys::bem {
 namespace {
@@ -36,6 +39,110 @@ using cdouble = std::complex<double>;
 // of the panel's free-surface image (log singularity of the wave part at r' = 0), else 1 point.
 constexpr double near_image_diameters = 3.0;
 
+// Refuses a solve whose matrices would not fit in the memory this machine has available.
+void check_memory(std::size_t bytes) {
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key;
+  long long kb = 0;
+  while (meminfo >> key >> kb) {
+    if (key == "MemAvailable:") {
+      const double available = 1024.0 * static_cast<double>(kb);
+      if (static_cast<double>(bytes) > 0.9 * available) {
+        std::ostringstream msg;
+        msg << "the solve needs " << bytes / (1024.0 * 1024 * 1024) << " GiB for its matrices but only "
+            << available / (1024.0 * 1024 * 1024) << " GiB are available: use fewer panels or symmetry planes";
+        throw InputError(msg.str());
+      }
+      return;
+    }
+    meminfo.ignore(256, '\n');
+  }
+}
+
+// Planes of symmetry split the problem (the reflection-group decomposition used by WAMIT for
+// ISX/ISY, WAMIT User Manual §3.4): with the reflection group {I, Mx, My, MxMy} of order n, a field on
+// the full mesh is the sum of n parity components φ_p(o·b) = χ_p(o) φ_p(b) over the base panels b,
+// each solving its own system of N/n unknowns with influences Σ_o χ_p(o) M(i, o·j).
+struct SymmetryGroup {
+  int order{1};                              // 1, 2 or 4 operations
+  std::array<std::array<int, 2>, 4> sign{};  // (sx, sy) of operation o
+  std::array<std::array<double, 4>, 4> character{};  // χ_p(o)
+  std::vector<int> base;                     // base panel indices in the full mesh
+  std::vector<std::array<int, 4>> image;     // image[b][o]: full index of o applied to base b
+};
+
+SymmetryGroup make_symmetry_group(const PanelMesh& mesh, SymmetryPlanes planes) {
+  SymmetryGroup g;
+  std::vector<std::array<int, 2>> ops{{1, 1}};
+  if (planes.x) ops.push_back({-1, 1});
+  if (planes.y) {
+    const std::size_t m = ops.size();
+    for (std::size_t o = 0; o < m; ++o) ops.push_back({ops[o][0], -1});
+  }
+  g.order = static_cast<int>(ops.size());
+  for (int o = 0; o < g.order; ++o) g.sign[o] = ops[o];
+  // Parities: for each plane even or odd; χ_p(o) = product over the planes o reflects in.
+  for (int p = 0; p < g.order; ++p) {
+    for (int o = 0; o < g.order; ++o) {
+      double chi = 1;
+      if (g.sign[o][0] < 0 && g.sign[p][0] < 0) chi = -chi;
+      if (g.sign[o][1] < 0 && g.sign[p][1] < 0) chi = -chi;
+      g.character[p][o] = chi;
+    }
+  }
+  const std::size_t n = mesh.size();
+  if (g.order == 1) {
+    for (std::size_t i = 0; i < n; ++i) g.base.push_back(static_cast<int>(i)), g.image.push_back({static_cast<int>(i), 0, 0, 0});
+    return g;
+  }
+  double size = 0;
+  for (const Panel& p : mesh.panels) size = std::max(size, p.centroid.cwiseAbs().maxCoeff() + p.diameter);
+  const double cell = 1e-6 * size;
+  auto key = [&](const Vec3& c, int dx, int dy, int dz) {
+    const long long a = std::llround(c.x() / cell) + dx, b = std::llround(c.y() / cell) + dy, z = std::llround(c.z() / cell) + dz;
+    return (a * 73856093LL) ^ (b * 19349663LL) ^ (z * 83492791LL);
+  };
+  std::unordered_multimap<long long, int> index;
+  for (std::size_t i = 0; i < n; ++i) index.emplace(key(mesh.panels[i].centroid, 0, 0, 0), static_cast<int>(i));
+  auto find = [&](const Vec3& c, double area) -> int {
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          auto range = index.equal_range(key(c, dx, dy, dz));
+          for (auto it = range.first; it != range.second; ++it) {
+            const Panel& q = mesh.panels[it->second];
+            if ((q.centroid - c).norm() < 2 * cell && std::abs(q.area - area) < 1e-6 * area) return it->second;
+          }
+        }
+    return -1;
+  };
+  std::vector<char> used(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& c = mesh.panels[i].centroid;
+    const double tol = 1e-9 * size;
+    if ((planes.x && std::abs(c.x()) < tol) || (planes.y && std::abs(c.y()) < tol)) {
+      throw InputError("panel " + std::to_string(i + 1) + " has its centroid on a symmetry plane; mesh the body so that no panel straddles x = 0 / y = 0, or solve without symmetry");
+    }
+    if ((planes.x && c.x() < 0) || (planes.y && c.y() < 0)) continue;
+    std::array<int, 4> img{static_cast<int>(i), -1, -1, -1};
+    for (int o = 1; o < g.order; ++o) {
+      const Vec3 m(g.sign[o][0] * c.x(), g.sign[o][1] * c.y(), c.z());
+      img[o] = find(m, mesh.panels[i].area);
+      if (img[o] < 0) {
+        throw InputError("the mesh is not symmetric about " + std::string(g.sign[o][0] < 0 && g.sign[o][1] < 0 ? "x = 0 and y = 0" : g.sign[o][0] < 0 ? "x = 0" : "y = 0") +
+                         ": panel " + std::to_string(i + 1) + " has no mirror image; solve with --symmetry none");
+      }
+    }
+    for (int o = 0; o < g.order; ++o) {
+      if (used[img[o]]++) throw InputError("panel " + std::to_string(img[o] + 1) + " is the mirror image of two panels: the mesh has duplicate panels");
+    }
+    g.base.push_back(static_cast<int>(i));
+    g.image.push_back(img);
+  }
+  if (g.base.size() * g.order != n) throw InputError("the mesh is not symmetric about the planes asked for: " + std::to_string(n) + " panels do not split into mirror images");
+  return g;
+}
+
 }  // namespace
 
 struct BemSolver::Impl {
@@ -43,69 +150,83 @@ struct BemSolver::Impl {
   Environment env;
   SolverOptions options;
   Hydrostatics hydro;
-  std::size_t n{0};
+  SymmetryGroup group;
+  std::size_t n{0}, nb{0};                                 // full and base panel counts
   std::vector<PanelEdges> edges, surface_image, seabed_image;
   std::vector<std::vector<QuadraturePoint>> fine_points;   // 3×3 per panel
   std::vector<std::vector<QuadraturePoint>> force_points;  // 2×2 per panel (incident-wave integrals)
   Eigen::Matrix<double, Eigen::Dynamic, 6> normals;        // generalised normals n_j, N × 6
-  Eigen::MatrixXd rankine_source, rankine_dipole;          // frequency independent, N × N
-  Eigen::MatrixXcd lhs, source;                            // per frequency, allocated once
-  std::vector<lapack_int> pivots;
+  Eigen::MatrixXd rankine_source, rankine_dipole;          // frequency independent, nb × N
+  std::vector<Eigen::MatrixXcd> lhs, source;               // per parity, nb × nb, allocated once
+  std::vector<std::vector<lapack_int>> pivots;
 
   void build_rankine();
   void build_wave(const WaveGreenFunction& green);
 };
 
 void BemSolver::Impl::build_rankine() {
-  rankine_source.resize(n, n);
-  rankine_dipole.resize(n, n);
+  rankine_source.resize(nb, n);
+  rankine_dipole.resize(nb, n);
   const bool finite = !env.infinite_depth();
-#pragma omp parallel for schedule(dynamic, 16)
-  for (std::ptrdiff_t j = 0; j < static_cast<std::ptrdiff_t>(n); ++j) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const Vec3& x = mesh.panels[i].centroid;
+#pragma omp parallel for schedule(dynamic, 4)
+  for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t>(nb); ++b) {
+    const Vec3& x = mesh.panels[group.base[b]].centroid;
+    for (std::size_t j = 0; j < n; ++j) {
       const RankineIntegrals direct = rankine_integrals(edges[j], x);
       const RankineIntegrals image = rankine_integrals(surface_image[j], x);
       double s = direct.source + image.source;
-      double d = direct.dipole + image.dipole;
+      double d = direct.dipole + image.dipole;  // the self term's direct dipole is the principal value 0
       if (finite) {
         const RankineIntegrals bed = rankine_integrals(seabed_image[j], x);
         s += bed.source;
         d += bed.dipole;
       }
-      rankine_source(i, j) = s;
-      rankine_dipole(i, j) = d;  // the self term's direct dipole is the principal value 0
+      rankine_source(b, j) = s;
+      rankine_dipole(b, j) = d;
     }
   }
 }
 
 void BemSolver::Impl::build_wave(const WaveGreenFunction& green) {
-#pragma omp parallel for schedule(dynamic, 8)
-  for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
-    const Vec3& x = mesh.panels[i].centroid;
-    for (std::size_t j = 0; j < n; ++j) {
-      const Panel& p = mesh.panels[j];
-      const Vec3 image(p.centroid.x(), p.centroid.y(), -p.centroid.z());
-      const bool near = (x - image).norm() < near_image_diameters * p.diameter;
-      cdouble s = 0, d = 0;
-      auto add = [&](const Vec3& xi, double weight) {
-        const double dx = x.x() - xi.x(), dy = x.y() - xi.y();
-        const double R = std::hypot(dx, dy);
-        const WavePart w = green.evaluate(R, x.z(), xi.z());
-        s += weight * w.value;
-        // n·∇_ξ G: ∂R/∂ξ_h = −(x − ξ)_h / R.
-        const double radial = R > 0 ? (p.normal.x() * dx + p.normal.y() * dy) / R : 0.0;
-        d += weight * (-w.d_dR * radial + w.d_dzeta * p.normal.z());
-      };
-      if (near) {
-        for (const QuadraturePoint& q : fine_points[j]) add(q.point, q.weight);
-      } else {
-        add(p.centroid, p.area);
+  const int order = group.order;
+#pragma omp parallel for schedule(dynamic, 4)
+  for (std::ptrdiff_t bi = 0; bi < static_cast<std::ptrdiff_t>(nb); ++bi) {
+    const Vec3& x = mesh.panels[group.base[bi]].centroid;
+    for (std::size_t bj = 0; bj < nb; ++bj) {
+      std::array<cdouble, 4> s_par{}, d_par{};
+      for (int o = 0; o < order; ++o) {
+        const std::size_t j = static_cast<std::size_t>(group.image[bj][o]);
+        const Panel& p = mesh.panels[j];
+        const Vec3 image(p.centroid.x(), p.centroid.y(), -p.centroid.z());
+        const bool near = (x - image).norm() < near_image_diameters * p.diameter;
+        cdouble s = 0, d = 0;
+        auto add = [&](const Vec3& xi, double weight) {
+          const double dx = x.x() - xi.x(), dy = x.y() - xi.y();
+          const double R = std::sqrt(dx * dx + dy * dy);
+          const WavePart w = green.evaluate(R, x.z(), xi.z());
+          s += weight * w.value;
+          // n·∇_ξ G: ∂R/∂ξ_h = −(x − ξ)_h / R.
+          const double radial = R > 0 ? (p.normal.x() * dx + p.normal.y() * dy) / R : 0.0;
+          d += weight * (-w.d_dR * radial + w.d_dzeta * p.normal.z());
+        };
+        if (near) {
+          for (const QuadraturePoint& q : fine_points[j]) add(q.point, q.weight);
+        } else {
+          add(p.centroid, p.area);
+        }
+        s += rankine_source(bi, j);
+        d += rankine_dipole(bi, j);
+        for (int par = 0; par < order; ++par) {
+          s_par[par] += group.character[par][o] * s;
+          d_par[par] += group.character[par][o] * d;
+        }
       }
-      source(i, j) = rankine_source(i, j) + s;
-      lhs(i, j) = -(rankine_dipole(i, j) + d);
+      for (int par = 0; par < order; ++par) {
+        source[par](bi, bj) = s_par[par];
+        lhs[par](bi, bj) = -d_par[par];
+      }
     }
-    lhs(i, i) += 2 * pi;
+    for (int par = 0; par < order; ++par) lhs[par](bi, bi) += 2 * pi;
   }
 }
 
@@ -140,11 +261,23 @@ BemSolver::BemSolver(const PanelMesh& mesh, const Environment& environment, cons
     s.normals.row(i) << p.normal.x(), p.normal.y(), p.normal.z(), m.x(), m.y(), m.z();
   }
   if (options.threads > 0) omp_set_num_threads(options.threads);
+  const SymmetryPlanes planes = options.symmetry.value_or(SymmetryPlanes{mesh.symmetric_about_yz, mesh.symmetric_about_xz});
+  s.group = make_symmetry_group(mesh, planes);
+  s.nb = s.group.base.size();
+  check_memory(required_memory(s.n, s.group.order));
   s.build_rankine();
-  s.lhs.resize(s.n, s.n);
-  s.source.resize(s.n, s.n);
-  s.pivots.resize(s.n);
+  s.lhs.assign(s.group.order, Eigen::MatrixXcd(s.nb, s.nb));
+  s.source.assign(s.group.order, Eigen::MatrixXcd(s.nb, s.nb));
+  s.pivots.assign(s.group.order, std::vector<lapack_int>(s.nb));
 }
+
+std::size_t BemSolver::required_memory(std::size_t panels, int symmetry_order) {
+  // Per parity two complex nb × nb matrices; the Rankine rows are two real nb × N.
+  const double nb = static_cast<double>(panels) / symmetry_order;
+  return static_cast<std::size_t>(symmetry_order * 2 * 16 * nb * nb + 2 * 8 * nb * panels);
+}
+
+int BemSolver::symmetry_order() const { return impl_->group.order; }
 
 BemSolver::~BemSolver() = default;
 
@@ -182,15 +315,29 @@ FrequencyResult BemSolver::solve(double omega, const std::vector<double>& headin
       sigma(i, 6 + static_cast<Eigen::Index>(b)) = -dn / p.area;
     }
   }
-  Eigen::MatrixXcd rhs = -(s.source * sigma);
-
-  lapack_int info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, n, n, reinterpret_cast<lapack_complex_double*>(s.lhs.data()), n,
-                                   s.pivots.data());
-  if (info != 0) throw std::runtime_error("BEM influence matrix is singular at omega = " + std::to_string(omega));
-  info = LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', n, static_cast<lapack_int>(rhs.cols()),
-                        reinterpret_cast<const lapack_complex_double*>(s.lhs.data()), n, s.pivots.data(),
-                        reinterpret_cast<lapack_complex_double*>(rhs.data()), n);
-  if (info != 0) throw std::runtime_error("LU back-substitution failed");
+  // Split the right-hand sides into parity components on the base panels, solve each system,
+  // and put the full-mesh potentials back together.
+  const SymmetryGroup& g = s.group;
+  const Eigen::Index nb = static_cast<Eigen::Index>(s.nb), m = sigma.cols();
+  Eigen::MatrixXcd rhs(n, m);
+  for (int par = 0; par < g.order; ++par) {
+    Eigen::MatrixXcd sigma_p = Eigen::MatrixXcd::Zero(nb, m);
+    for (Eigen::Index b = 0; b < nb; ++b) {
+      for (int o = 0; o < g.order; ++o) sigma_p.row(b) += (g.character[par][o] / g.order) * sigma.row(g.image[b][o]);
+    }
+    Eigen::MatrixXcd phi_p = -(s.source[par] * sigma_p);
+    lapack_int info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, nb, nb, reinterpret_cast<lapack_complex_double*>(s.lhs[par].data()),
+                                     nb, s.pivots[par].data());
+    if (info != 0) throw std::runtime_error("BEM influence matrix is singular at omega = " + std::to_string(omega));
+    info = LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', nb, static_cast<lapack_int>(m),
+                          reinterpret_cast<const lapack_complex_double*>(s.lhs[par].data()), nb, s.pivots[par].data(),
+                          reinterpret_cast<lapack_complex_double*>(phi_p.data()), nb);
+    if (info != 0) throw std::runtime_error("LU back-substitution failed");
+    if (par == 0) rhs.setZero();
+    for (Eigen::Index b = 0; b < nb; ++b) {
+      for (int o = 0; o < g.order; ++o) rhs.row(g.image[b][o]) += g.character[par][o] * phi_p.row(b);
+    }
+  }
 
   FrequencyResult out;
   out.omega = omega;

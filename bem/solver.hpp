@@ -8,13 +8,25 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace tethys::bem {
 
+/// Planes of geometric symmetry the solver may use: x = the plane x = 0 (WAMIT ISX), y = the
+/// plane y = 0 (WAMIT ISY).
+struct SymmetryPlanes {
+  bool x{false};
+  bool y{false};
+};
+
 struct SolverOptions {
   int threads{0};                      ///< OpenMP threads for assembly; 0 = all cores
   Vec3 reference_point{Vec3::Zero()};  ///< rotations and moments are about this point [m]
+  /// Symmetry planes to exploit; unset = those the mesh declares (PanelMesh flags). The full mesh
+  /// must be symmetric about each plane (checked panel by panel). With k planes the system splits
+  /// into 2^k independent ones of N/2^k unknowns (same results, less work).
+  std::optional<SymmetryPlanes> symmetry;
 };
 
 /// Owns the frequency-independent parts of a mesh (geometry, Rankine integrals) and the work
@@ -31,6 +43,10 @@ class BemSolver final {
   [[nodiscard]] FrequencyResult solve(double omega, const std::vector<double>& heading_deg);
 
   [[nodiscard]] const Hydrostatics& hydrostatics() const;
+  /// Number of symmetry operations used (1, 2 or 4).
+  [[nodiscard]] int symmetry_order() const;
+  /// Bytes of matrices a solve of `panels` panels with `symmetry_order` operations allocates.
+  [[nodiscard]] static std::size_t required_memory(std::size_t panels, int symmetry_order);
 
  private:
   struct Impl;
