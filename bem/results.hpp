@@ -8,6 +8,7 @@
 
 #include <complex>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,10 @@ struct HydroDatabase {
   std::vector<double> heading_deg;      ///< wave directions of propagation [deg]
   Hydrostatics hydrostatics;
   std::vector<FrequencyResult> frequencies;
+  /// Added-mass limits A(ω → 0) and A(ω → ∞) [kg, kg m, kg m^2], when known (WAMIT's PER = -1 and
+  /// PER = 0 rows of a .1 file); kept apart from `frequencies`, where ω is finite and positive.
+  std::optional<Mat6> added_mass_zero_frequency;
+  std::optional<Mat6> added_mass_infinite_frequency;
 };
 
 }  // namespace tethys::bem
