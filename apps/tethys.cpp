@@ -102,24 +102,11 @@ class Progress final {
   std::chrono::steady_clock::time_point start_{std::chrono::steady_clock::now()};
 };
 
-/// The symmetry asked for must be one the mesh file declares (ISX/ISY); the solve uses the full
-/// mesh either way until the symmetric solver exists.
-bool check_symmetry(const cli::Symmetry& asked, const io::MeshFile& file, const std::string& path) {
-  const bool has_x = file.isx || file.mesh.symmetric_about_yz;
-  const bool has_y = file.isy || file.mesh.symmetric_about_xz;
-  if (asked.x && !has_x) {
-    say("--symmetry: " + path + " is not marked symmetric about x = 0 (ISX = 0); use --symmetry none");
-    return false;
-  }
-  if (asked.y && !has_y) {
-    say("--symmetry: " + path + " is not marked symmetric about y = 0 (ISY = 0); use --symmetry none");
-    return false;
-  }
-  if (asked.x || asked.y) {
-    say("note: the symmetry is checked but not yet used; the full mesh of " +
-        std::to_string(file.mesh.size()) + " panels is solved");
-  }
-  return true;
+/// Symmetry planes the solver uses: --symmetry if given (the solver checks the geometry panel by
+/// panel), else those the mesh file declares (ISX/ISY).
+bem::SymmetryPlanes symmetry_planes(const std::optional<cli::Symmetry>& asked, const PanelMesh& mesh) {
+  if (asked) return {asked->x, asked->y};
+  return {mesh.symmetric_about_yz, mesh.symmetric_about_xz};
 }
 
 int solve(const cli::SolveOptions& options) {
@@ -138,7 +125,6 @@ int solve(const cli::SolveOptions& options) {
     say("cannot read mesh " + options.mesh + ": " + error.what());
     return exit_bad_input;
   }
-  if (options.symmetry && !check_symmetry(*options.symmetry, file, options.mesh)) return exit_bad_input;
   const PanelMesh& mesh = file.mesh;
 
   try {
@@ -162,18 +148,20 @@ int solve(const cli::SolveOptions& options) {
       mesh.name.empty() ? std::filesystem::path(options.mesh).stem().string() : mesh.name;
 
   const std::size_t n = mesh.size();
-  say("mesh " + name + ": " + std::to_string(n) + " panels; the solver needs about " +
-      bytes(48.0 * static_cast<double>(n) * static_cast<double>(n)) +
-      " (2 complex and 2 real N x N matrices)");
-
+  const bem::SymmetryPlanes planes = symmetry_planes(options.symmetry, mesh);
   Progress* progress = nullptr;
   try {
-    io::WamitWriter writer(options.out, name, environment, options.heading_deg, ulen);
     bem::SolverOptions solver_options;
     solver_options.threads = options.threads;
+    solver_options.symmetry = planes;
     solver_options.reference_point =
         Vec3(options.reference_point[0], options.reference_point[1], options.reference_point[2]);
     bem::BemSolver solver(mesh, environment, solver_options);
+    const int order = solver.symmetry_order();
+    say("mesh " + name + ": " + std::to_string(n) + " panels" +
+        (order > 1 ? ", " + std::to_string(order) + " symmetric systems of " + std::to_string(n / order) + " unknowns" : std::string()) +
+        ", " + bytes(static_cast<double>(bem::BemSolver::required_memory(n, order))) + " of matrices");
+    io::WamitWriter writer(options.out, name, environment, options.heading_deg, ulen);
     writer.write_hydrostatics(solver.hydrostatics());
 
     say("solving " + counted(options.omega.size(), "frequency", "frequencies") + " x " +

@@ -281,11 +281,12 @@ TEST(CliRun, DepthAboveTheKeelIsRejected) {
   EXPECT_EQ(last.find("warning"), std::string::npos) << run.output;
 }
 
-TEST(CliRun, SymmetryNotDeclaredByTheMesh) {
+// The 5-panel box has panels centred on x = 0, so it cannot be split about that plane.
+TEST(CliRun, SymmetryTheMeshCannotHave) {
   const fs::path dir = scratch("symmetry");
   const fs::path mesh = write_box_gdf(dir);
   expect_one_line_error("solve --mesh '" + mesh.string() + "' --out '" + (dir / "out").string() + "' --symmetry x",
-                        "not marked symmetric about x = 0");
+                        "symmetry plane");
 }
 
 TEST(CliRun, OutputDirectoryThatIsAFile) {
