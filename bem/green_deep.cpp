@@ -125,7 +125,7 @@ DeepWaterIntegral deep_water_integral(double X, double Y) {
   return d;
 }
 
-std::unique_ptr<WaveGreenFunction> make_deep_water_green(double K) {
+std::unique_ptr<WaveGreenFunction> make_deep_water_green_exact(double K) {
   return std::make_unique<DeepWaterGreen>(K);
 }
 

@@ -162,9 +162,9 @@ class FiniteDepthGreen final : public WaveGreenFunction {
       }
     }
     // Principal-value integrals of the subtractions, and the deep-water part at K.
-    const DeepWaterIntegral f0 = deep_water_integral(k0 * R, -k0 * w);
-    const DeepWaterIntegral fK = deep_water_integral(K * R, -K * w);
-    const DeepWaterIntegral fd = deep_water_integral(K * R, -K * v);
+    const DeepWaterIntegral f0 = deep_water_integral_fast(k0 * R, -k0 * w);
+    const DeepWaterIntegral fK = deep_water_integral_fast(K * R, -K * w);
+    const DeepWaterIntegral fd = deep_water_integral_fast(K * R, -K * v);
     const double a0 = std::exp(-k0 * w), aK = std::exp(-K * w);
     sv += c0.c * a0 * f0.f + cK.c * aK * fK.f + 2 * K * fd.f;
     sR += c0.c * a0 * k0 * f0.f_X + cK.c * aK * K * fK.f_X + 2 * K * K * fd.f_X;

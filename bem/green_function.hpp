@@ -40,9 +40,14 @@ struct DeepWaterIntegral {
   double f, f_X, f_Y;
 };
 [[nodiscard]] DeepWaterIntegral deep_water_integral(double X, double Y);
+/// The same from the process-wide tables (bem/green_deep_tabulated.cpp): about 1e-7 accurate and
+/// some 30 times faster; the first call builds the tables (~0.1 s on 2 cores).
+[[nodiscard]] DeepWaterIntegral deep_water_integral_fast(double X, double Y);
 
-/// Deep-water wave part at K = ω²/g [1/m].
+/// Deep-water wave part at K = ω²/g [1/m]: the tabulated kernel the solver uses.
 [[nodiscard]] std::unique_ptr<WaveGreenFunction> make_deep_water_green(double K);
+/// Deep-water wave part by direct evaluation of the integrals (slow; the reference for the table).
+[[nodiscard]] std::unique_ptr<WaveGreenFunction> make_deep_water_green_exact(double K);
 /// Finite-depth wave part at K = ω²/g [1/m] and depth h [m].
 [[nodiscard]] std::unique_ptr<WaveGreenFunction> make_finite_depth_green(double K, double h);
 

@@ -198,3 +198,45 @@ TEST(GreenFiniteDepth, DeepWaterLimit) {
 }
 
 }  // namespace
+
+namespace {
+
+// The tabulated deep-water kernel against the direct evaluation on a dense sweep of every region
+// (polar table near r = 0, Cartesian table, far-field series, and their borders): 1e-6 of
+// max(|f|, 1/r) — the accuracy target for the wave part.
+TEST(DeepWaterTable, MatchesDirectEvaluationEverywhere) {
+  double worst = 0, worst_x = 0, worst_y = 0;
+  for (double X : {0.0, 1e-5, 3e-4, 0.01, 0.07, 0.3, 0.9, 1.41, 1.99, 2.01, 3.3, 7.77, 12.5, 19.9, 22.6, 31.9, 32.1, 45.0, 120.0}) {
+    for (double Y : {1e-4, 2e-3, 0.02, 0.11, 0.5, 1.0, 1.41, 2.2, 4.4, 9.3, 17.0, 22.6, 31.0, 33.0, 50.0}) {
+      const DeepWaterIntegral e = deep_water_integral(X, Y), t = deep_water_integral_fast(X, Y);
+      const double scale = std::max(std::abs(e.f), 1.0 / std::hypot(X, Y));
+      const double err = std::max({std::abs(e.f - t.f), std::abs(e.f_X - t.f_X), std::abs(e.f_Y - t.f_Y)}) / scale;
+      if (err > worst) worst = err, worst_x = X, worst_y = Y;
+    }
+  }
+  std::printf("tabulated deep-water kernel: worst relative error %.2e at X = %g, Y = %g\n", worst, worst_x, worst_y);
+  EXPECT_LT(worst, 1e-6);
+}
+
+}  // namespace
+
+namespace {
+
+// The solver's (tabulated) kernel against the exact one, value and gradient, real and imaginary.
+TEST(DeepWaterTable, KernelMatchesExactKernel) {
+  const double K = 0.7;
+  const auto fast = make_deep_water_green(K), exact = make_deep_water_green_exact(K);
+  double worst = 0;
+  for (double R : {0.0, 0.01, 0.4, 2.5, 9.0, 30.0, 80.0}) {
+    for (double z : {-0.01, -0.3, -2.0, -15.0}) {
+      const WavePart a = fast->evaluate(R, z, -0.2), b = exact->evaluate(R, z, -0.2);
+      const double scale = std::abs(b.value) + 2 * K / (K * std::hypot(R, z - 0.2));
+      const double gscale = std::abs(b.d_dz) + std::abs(b.d_dR) + 2 * K * K / std::pow(K * std::hypot(R, z - 0.2), 2);
+      worst = std::max({worst, std::abs(a.value - b.value) / scale, std::abs(a.d_dR - b.d_dR) / gscale,
+                        std::abs(a.d_dz - b.d_dz) / gscale});
+    }
+  }
+  EXPECT_LT(worst, 1e-6);
+}
+
+}  // namespace

@@ -1,0 +1,194 @@
+// Fast deep-water wave part: the exact integral of green_deep.cpp tabulated once per process and
+// interpolated, with the far-field expansion beyond the table (Newman 1985 takes the same three
+// regions with polynomial fits; tabulation plays the role of Delhommeau's tables in Capytaine).
+//
+// Regions in (X, Y) = (K R, −K(z+ζ)), r = √(X² + Y²):
+//   r < 1e-4          exact evaluation (rare: coincident points at very low frequency);
+//   1e-4 <= r < 2     polar table in (ln r, atan2(Y, X)): the log singularity at r = 0 becomes
+//                     linear in ln r, so cubic interpolation stays accurate; r·∂f/∂X is tabulated;
+//   2 <= r < 24       Cartesian table, spacing 0.04;
+//   r >= 24           f = −π e^{−Y} Y0(X) − Σ_n n! P_n(Y/r)/r^{n+1} (Newman 1985 eq. 16; the
+//                     non-oscillating series from expanding 1/(u−1) about u = 0), n <= 16.
+// Each table holds f, ∂f/∂X (or r ∂f/∂X), e^{−Y}J0(X) and e^{−Y}J1(X), interpolated with 4×4-point
+// Lagrange (cubic) stencils; ∂f/∂Y = −f − 1/r exactly. Accuracy against the exact evaluation is
+// checked in tests/green_function_test.cpp (DeepWaterTable*).
+#include "bem/green_function.hpp"
+#include "bem/special_functions.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+namespace tethys::bem {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+constexpr double r_exact = 1e-4, r_polar = 2.0, r_table = 24.0;
+constexpr double cart_step = 0.04;
+constexpr int cart_n = static_cast<int>(r_table / cart_step) + 4;  // nodes per axis, with a margin
+constexpr double rho_min = -9.3, rho_max = 0.75;                    // ln r range of the polar table
+constexpr int polar_nr = 503, polar_nt = 97;
+constexpr double rho_step = (rho_max - rho_min) / (polar_nr - 1);
+constexpr double theta_step = 0.5 * pi / (polar_nt - 1);
+
+struct Node {
+  double f, fx, ej0, ej1;
+};
+
+// Cubic Lagrange weights for the 4 nodes at offsets −1, 0, 1, 2 around t ∈ [0, 1).
+inline void cubic_weights(double t, double w[4]) {
+  const double tm1 = t - 1, tm2 = t - 2, tp1 = t + 1;
+  w[0] = -t * tm1 * tm2 / 6;
+  w[1] = tp1 * tm1 * tm2 / 2;
+  w[2] = -tp1 * t * tm2 / 2;
+  w[3] = tp1 * t * tm1 / 6;
+}
+
+struct Tables {
+  std::vector<Node> cart;   // cart_n × cart_n, X fastest
+  std::vector<Node> polar;  // polar_nr × polar_nt, theta fastest
+  Tables() : cart(static_cast<std::size_t>(cart_n) * cart_n), polar(static_cast<std::size_t>(polar_nr) * polar_nt) {
+#pragma omp parallel for schedule(dynamic, 4)
+    for (int iy = 0; iy < cart_n; ++iy) {
+      for (int ix = 0; ix < cart_n; ++ix) {
+        const double X = ix * cart_step, Y = iy * cart_step;
+        Node& n = cart[static_cast<std::size_t>(iy) * cart_n + ix];
+        if (std::hypot(X, Y) < 1.0) {  // never used by a stencil (the polar table covers r < 2)
+          n = {0, 0, 0, 0};
+          continue;
+        }
+        const DeepWaterIntegral d = deep_water_integral(X, Y);
+        n = {d.f, d.f_X, std::exp(-Y) * bessel_j0(X), std::exp(-Y) * bessel_j1(X)};
+      }
+    }
+#pragma omp parallel for schedule(dynamic, 4)
+    for (int ir = 0; ir < polar_nr; ++ir) {
+      const double r = std::exp(rho_min + ir * rho_step);
+      for (int it = 0; it < polar_nt; ++it) {
+        const double theta = std::min(0.5 * pi, it * theta_step);
+        const double X = r * std::cos(theta), Y = r * std::sin(theta);
+        const DeepWaterIntegral d = deep_water_integral(std::max(X, 0.0), Y);
+        polar[static_cast<std::size_t>(ir) * polar_nt + it] = {d.f, r * d.f_X, std::exp(-Y) * bessel_j0(X),
+                                                               std::exp(-Y) * bessel_j1(X)};
+      }
+    }
+  }
+};
+
+const Tables& tables() {
+  static const Tables t;  // built once, thread-safe (C++11 static initialisation)
+  return t;
+}
+
+// Interpolates a table at fractional index (u, v) with u along the fast axis.
+inline Node interpolate(const std::vector<Node>& table, int n_fast, int n_slow, double u, double v) {
+  int iu = static_cast<int>(u), iv = static_cast<int>(v);
+  iu = std::clamp(iu, 1, n_fast - 3);
+  iv = std::clamp(iv, 1, n_slow - 3);
+  double wu[4], wv[4];
+  cubic_weights(u - iu, wu);
+  cubic_weights(v - iv, wv);
+  Node out{0, 0, 0, 0};
+  for (int b = 0; b < 4; ++b) {
+    const Node* row = &table[static_cast<std::size_t>(iv - 1 + b) * n_fast + (iu - 1)];
+    double f = 0, fx = 0, e0 = 0, e1 = 0;
+    for (int a = 0; a < 4; ++a) {
+      f += wu[a] * row[a].f;
+      fx += wu[a] * row[a].fx;
+      e0 += wu[a] * row[a].ej0;
+      e1 += wu[a] * row[a].ej1;
+    }
+    out.f += wv[b] * f;
+    out.fx += wv[b] * fx;
+    out.ej0 += wv[b] * e0;
+    out.ej1 += wv[b] * e1;
+  }
+  return out;
+}
+
+// Far field: Legendre recurrences for P_n(u) and P'_{n+1}(u) give f and ∂f/∂X of the series.
+Node far_field(double X, double Y, double r) {
+  const double u = Y / r, inv = 1.0 / r;
+  double p_prev = 1.0, p = u;           // P_0, P_1
+  double dp_prev = 0.0, dp = 1.0;       // P_0', P_1'
+  double fact = 1.0, rp = inv;          // n!, 1/r^{n+1}
+  double series = p_prev * rp;          // n = 0
+  double series_x = -X * dp * rp * inv * inv;  // −X P_1'(u)/r^3
+  for (int n = 1; n <= 16; ++n) {
+    fact *= n;
+    rp *= inv;
+    const double term = fact * p * rp;
+    // P_{n+1} and P'_{n+1} by the three-term recurrence.
+    const double p_next = ((2 * n + 1) * u * p - n * p_prev) / (n + 1);
+    const double dp_next = dp_prev + (2 * n + 1) * p;
+    series += term;
+    series_x += -fact * X * dp_next * rp * inv * inv;
+    p_prev = p, p = p_next;
+    dp_prev = dp, dp = dp_next;
+    if (std::abs(term) < 1e-17 * std::abs(series)) break;
+  }
+  Node out{-series, -series_x, 0, 0};
+  // The oscillating part −π e^{−Y} Y0(X) belongs to the expansion for large X only; near the axis
+  // (X < 8, hence Y > 22.6 here) the true e^{−Y} part is bounded and below 1e−9 relative.
+  if (X >= 8.0 && Y < 36.0) {
+    const double decay = std::exp(-Y);
+    out.f += -pi * decay * bessel_y0(X);
+    out.fx += pi * decay * bessel_y1(X);
+    out.ej0 = decay * bessel_j0(X);
+    out.ej1 = decay * bessel_j1(X);
+  }
+  return out;
+}
+
+// f, ∂f/∂X, e^{−Y}J0, e^{−Y}J1 at (X, Y) by region.
+inline Node evaluate_node(double X, double Y) {
+  const double r = std::sqrt(X * X + Y * Y);
+  if (r >= r_table) return far_field(X, Y, r);
+  const Tables& t = tables();
+  if (r >= r_polar) return interpolate(t.cart, cart_n, cart_n, X / cart_step, Y / cart_step);
+  if (r >= r_exact) {
+    Node n = interpolate(t.polar, polar_nt, polar_nr, std::atan2(Y, X) / theta_step, (std::log(r) - rho_min) / rho_step);
+    n.fx /= r;
+    return n;
+  }
+  const DeepWaterIntegral d = deep_water_integral(X, Y);
+  return {d.f, d.f_X, std::exp(-Y) * bessel_j0(X), std::exp(-Y) * bessel_j1(X)};
+}
+
+class TabulatedDeepWaterGreen final : public WaveGreenFunction {
+ public:
+  explicit TabulatedDeepWaterGreen(double K) : K_(K) { (void)tables(); }
+  WavePart evaluate(double R, double z, double zeta) const override {
+    const double X = K_ * R, Y = -K_ * (z + zeta);
+    const Node n = evaluate_node(X, Y);
+    const double r = std::sqrt(X * X + Y * Y);
+    const double f_Y = -n.f - 1.0 / r;
+    const double K2 = K_ * K_;
+    WavePart w;
+    w.value = {2 * K_ * n.f, -2 * pi * K_ * n.ej0};
+    w.d_dR = {2 * K2 * n.fx, 2 * pi * K2 * n.ej1};
+    w.d_dz = {-2 * K2 * f_Y, -2 * pi * K2 * n.ej0};
+    w.d_dzeta = w.d_dz;
+    return w;
+  }
+  bool has_seabed_image() const override { return false; }
+  double wavenumber() const override { return K_; }
+
+ private:
+  double K_;
+};
+
+}  // namespace
+
+DeepWaterIntegral deep_water_integral_fast(double X, double Y) {
+  const Node n = evaluate_node(X, Y);
+  return {n.f, n.fx, -n.f - 1.0 / std::sqrt(X * X + Y * Y)};
+}
+
+std::unique_ptr<WaveGreenFunction> make_deep_water_green(double K) {
+  return std::make_unique<TabulatedDeepWaterGreen>(K);
+}
+
+}  // namespace tethys::bem
