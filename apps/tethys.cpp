@@ -4,6 +4,7 @@
 
 #include "bem/solver.hpp"
 #include "io/mesh_readers.hpp"
+#include "io/netcdf_writer.hpp"
 #include "io/wamit_writer.hpp"
 #include "mesher/errors.hpp"
 #include "mesher/mesh_checks.hpp"
@@ -170,12 +171,26 @@ int solve(const cli::SolveOptions& options) {
         ", rho = " + general(environment.rho) + " kg/m^3, g = " + general(environment.g) + " m/s^2");
     Progress bar(options.omega.size());
     progress = &bar;
+    // NAME.nc (Capytaine layout) is written once at the end from the collected results; the WAMIT
+    // files above stream, so an interrupted run still keeps every finished frequency.
+    bem::HydroDatabase database;
+    database.name = name;
+    database.environment = environment;
+    database.reference_point = solver_options.reference_point;
+    database.heading_deg = options.heading_deg;
+    database.hydrostatics = solver.hydrostatics();
     for (std::size_t k = 0; k < options.omega.size(); ++k) {
-      writer.write(solver.solve(options.omega[k], options.heading_deg));
+      bem::FrequencyResult result = solver.solve(options.omega[k], options.heading_deg);
+      writer.write(result);
+      result.radiation_potential.resize(0, 0);  // N-sized, not needed for NAME.nc
+      result.diffraction_potential.resize(0, 0);
+      database.frequencies.push_back(std::move(result));
       bar.done(k + 1, options.omega[k]);
     }
     progress = nullptr;
-    say("wrote " + writer.path("1").string() + ", .2, .3, .hst in " + duration(bar.seconds_since_start()));
+    const std::filesystem::path netcdf = std::filesystem::path(options.out) / (name + ".nc");
+    io::write_netcdf(netcdf, database);
+    say("wrote " + writer.path("1").string() + ", .2, .3, .hst, .nc in " + duration(bar.seconds_since_start()));
   } catch (const InputError& error) {
     if (progress) progress->interrupt();
     say(error.what());

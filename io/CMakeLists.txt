@@ -2,4 +2,6 @@
 file(GLOB TETHYS_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(tethys_io STATIC ${TETHYS_IO_SOURCES})
 target_include_directories(tethys_io PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tethys_io PUBLIC tethys_bem tethys_mesher PRIVATE assimp::assimp yaml-cpp)
+# NetCDF-4 output (io/netcdf_writer.cpp) through the C API of Debian's libnetcdf.
+find_package(netCDF REQUIRED)
+target_link_libraries(tethys_io PUBLIC tethys_bem tethys_mesher PRIVATE assimp::assimp yaml-cpp netCDF::netcdf)

@@ -1,0 +1,458 @@
+// NetCDF output: the Capytaine layout read back with the netCDF C API (dimension order, the
+// A(i, j) → added_mass[ω, radiating_dof = j, influenced_dof = i] mapping, complex values split on
+// a leading `complex` dimension in Capytaine's e^{-iωt} convention, limits and NaN fill), then
+// opened with Debian's python3-xarray as a Capytaine user would, and written by `tethys solve`.
+#include "io/netcdf_writer.hpp"
+
+#include "io/wamit_reader.hpp"
+#include "mesher/errors.hpp"
+
+#include <gtest/gtest.h>
+#include <netcdf.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <optional>
+#include <stdexcept>
+#include <utility>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace tethys::io {
+namespace {
+
+namespace fs = std::filesystem;
+using cd = std::complex<double>;
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+fs::path fresh_directory(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("tethys_netcdf_test_" + std::to_string(getpid()) + "_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+/// Entries that reveal a transposition or a swapped index: A(i, j) = 100 (i+1) + (j+1) + 1000 k.
+bem::HydroDatabase probe_database() {
+  bem::HydroDatabase db;
+  db.name = "probe";
+  db.environment.rho = 1000.0;
+  db.environment.g = 9.81;
+  db.environment.depth = 50.0;
+  db.reference_point = Vec3(1.0, 2.0, -3.0);
+  db.heading_deg = {0.0, 90.0};
+  // Out of order on purpose: the file is sorted by ω, as Capytaine's datasets are.
+  for (double omega : {1.5, 0.5}) {
+    bem::FrequencyResult r;
+    r.omega = omega;
+    r.wavenumber = omega * omega / 9.81 * 1.01;
+    const double k = omega == 0.5 ? 0 : 1;
+    for (int i = 0; i < 6; ++i) {
+      for (int j = 0; j < 6; ++j) {
+        r.added_mass(i, j) = 100.0 * (i + 1) + (j + 1) + 1000.0 * k;
+        r.radiation_damping(i, j) = -(100.0 * (i + 1) + (j + 1)) - 1000.0 * k;
+      }
+    }
+    for (std::size_t h = 0; h < 2; ++h) {
+      bem::Vec6c x, fk;
+      for (int i = 0; i < 6; ++i) {
+        x(i) = cd(i + 1 + 0.1 * static_cast<double>(h), -(i + 1) - 0.5 * k);
+        fk(i) = cd(0.25 * (i + 1), 0.125 * static_cast<double>(h) + k);
+      }
+      r.excitation_diffraction.push_back(x);
+      r.froude_krylov.push_back(fk);
+      if (omega == 1.5) r.excitation_haskind.push_back(x * cd(1.0, 0.01));  // only at ω = 1.5
+    }
+    db.frequencies.push_back(r);
+  }
+  bem::Mat6 a_inf;
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 6; ++j) a_inf(i, j) = 7000.0 + 10.0 * (i + 1) + (j + 1);
+  }
+  db.added_mass_infinite_frequency = a_inf;
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 6; ++j) db.hydrostatics.stiffness(i, j) = 10.0 * (i + 1) + (j + 1);
+  }
+  db.hydrostatics.volume = 2.5;
+  db.hydrostatics.centre_of_buoyancy = Vec3(0.0, 0.0, -0.4);
+  return db;
+}
+
+/// Read access through the netCDF C API (what MATLAB's ncread or BEMRosetta see).
+class NcReader {
+ public:
+  explicit NcReader(const fs::path& file) {
+    const int status = nc_open(file.c_str(), NC_NOWRITE, &id_);
+    if (status != NC_NOERR) throw std::runtime_error("nc_open " + file.string() + ": " + nc_strerror(status));
+  }
+  ~NcReader() { nc_close(id_); }
+  NcReader(const NcReader&) = delete;
+  NcReader& operator=(const NcReader&) = delete;
+
+  [[nodiscard]] bool has(const char* var) const {
+    int v = -1;
+    return nc_inq_varid(id_, var, &v) == NC_NOERR;
+  }
+  [[nodiscard]] std::size_t dimension(const char* name) const {
+    int d = -1;
+    std::size_t length = 0;
+    if (nc_inq_dimid(id_, name, &d) != NC_NOERR) return 0;
+    nc_inq_dimlen(id_, d, &length);
+    return length;
+  }
+  [[nodiscard]] std::vector<std::string> dims(const char* var) const {
+    int v = varid(var), n = 0;
+    nc_inq_varndims(id_, v, &n);
+    std::vector<int> ids(static_cast<std::size_t>(n));
+    nc_inq_vardimid(id_, v, ids.data());
+    std::vector<std::string> names;
+    for (int d : ids) {
+      char name[NC_MAX_NAME + 1];
+      nc_inq_dimname(id_, d, name);
+      names.emplace_back(name);
+    }
+    return names;
+  }
+  [[nodiscard]] std::vector<double> doubles(const char* var) const {
+    const int v = varid(var);
+    std::size_t count = 1;
+    for (const std::string& d : dims(var)) count *= dimension(d.c_str());
+    std::vector<double> values(count);
+    nc_get_var_double(id_, v, values.data());
+    return values;
+  }
+  [[nodiscard]] std::vector<std::string> strings(const char* var) const {
+    const int v = varid(var);
+    std::size_t count = 1;
+    for (const std::string& d : dims(var)) count *= dimension(d.c_str());
+    std::vector<char*> raw(count);
+    nc_get_var_string(id_, v, raw.data());
+    std::vector<std::string> values(raw.begin(), raw.end());
+    nc_free_string(count, raw.data());
+    return values;
+  }
+  [[nodiscard]] double global_double(const char* name) const {
+    double value = std::numeric_limits<double>::quiet_NaN();
+    nc_get_att_double(id_, NC_GLOBAL, name, &value);
+    return value;
+  }
+  [[nodiscard]] std::string text_attribute(const char* var, const char* name) const {
+    const int v = var ? varid(var) : NC_GLOBAL;
+    std::size_t length = 0;
+    if (nc_inq_attlen(id_, v, name, &length) != NC_NOERR) return {};
+    std::string text(length, '\0');
+    nc_get_att_text(id_, v, name, text.data());
+    return text;
+  }
+
+ private:
+  [[nodiscard]] int varid(const char* var) const {
+    int v = -1;
+    if (nc_inq_varid(id_, var, &v) != NC_NOERR) throw std::runtime_error(std::string("no variable ") + var);
+    return v;
+  }
+  int id_{-1};
+};
+
+using Names = std::vector<std::string>;
+
+TEST(NetCdf, CapytaineLayoutReadBackWithTheCApi) {
+  const fs::path dir = fresh_directory("layout");
+  const bem::HydroDatabase db = probe_database();
+  write_netcdf(dir / "probe.nc", db);
+  EXPECT_FALSE(fs::exists(dir / "probe.nc.tmp")) << "the temporary file is renamed";
+  const NcReader nc(dir / "probe.nc");
+
+  EXPECT_EQ(nc.dimension("omega"), 3u);  // 0.5, 1.5 and the ω = ∞ limit
+  EXPECT_EQ(nc.dimension("wave_direction"), 2u);
+  EXPECT_EQ(nc.dimension("radiating_dof"), 6u);
+  EXPECT_EQ(nc.dimension("influenced_dof"), 6u);
+  EXPECT_EQ(nc.dimension("complex"), 2u);
+  EXPECT_EQ(nc.dims("added_mass"), (Names{"omega", "radiating_dof", "influenced_dof"}));
+  EXPECT_EQ(nc.dims("radiation_damping"), (Names{"omega", "radiating_dof", "influenced_dof"}));
+  for (const char* x : {"excitation_force", "diffraction_force", "Froude_Krylov_force", "excitation_force_haskind"}) {
+    EXPECT_EQ(nc.dims(x), (Names{"complex", "omega", "wave_direction", "influenced_dof"})) << x;
+  }
+  EXPECT_EQ(nc.dims("hydrostatic_stiffness"), (Names{"influenced_dof", "radiating_dof"}));
+  EXPECT_EQ(nc.strings("radiating_dof"), (Names{"Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"}));
+  EXPECT_EQ(nc.strings("influenced_dof"), nc.strings("radiating_dof"));
+  EXPECT_EQ(nc.strings("complex"), (Names{"re", "im"}));
+  EXPECT_EQ(nc.strings("body_name"), (Names{"probe"}));
+
+  EXPECT_EQ(nc.doubles("omega"), (std::vector<double>{0.5, 1.5, inf}));
+  const std::vector<double> period = nc.doubles("period");
+  EXPECT_DOUBLE_EQ(period[0], 2 * std::numbers::pi / 0.5);
+  EXPECT_EQ(period[2], 0.0) << "period of the ω = ∞ limit";
+  EXPECT_EQ(nc.doubles("wavenumber")[1], 1.5 * 1.5 / 9.81 * 1.01) << "the result's own wavenumber";
+  EXPECT_DOUBLE_EQ(nc.doubles("wave_direction")[1], std::numbers::pi / 2) << "radians, as Capytaine";
+  EXPECT_EQ(nc.doubles("rho"), (std::vector<double>{1000.0}));
+  EXPECT_EQ(nc.doubles("water_depth"), (std::vector<double>{50.0}));
+  EXPECT_EQ(nc.doubles("rotation_center"), (std::vector<double>{1.0, 2.0, -3.0}));
+  EXPECT_EQ(nc.global_double("g"), 9.81);
+  EXPECT_EQ(nc.text_attribute(nullptr, "body_name"), "probe");
+  EXPECT_NE(nc.text_attribute("added_mass", "coordinates").find("water_depth"), std::string::npos);
+
+  // added_mass[k][j][i] = A(i, j): force in influenced_dof i due to motion of radiating_dof j.
+  const std::vector<double> a = nc.doubles("added_mass"), b = nc.doubles("radiation_damping");
+  const bem::FrequencyResult& at_half = db.frequencies[1];  // ω = 0.5, first in the file
+  const bem::FrequencyResult& at_three_halves = db.frequencies[0];
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 6; ++j) {
+      const std::size_t at = static_cast<std::size_t>(j * 6 + i);
+      EXPECT_EQ(a[at], at_half.added_mass(i, j)) << i << "," << j;
+      EXPECT_EQ(a[36 + at], at_three_halves.added_mass(i, j)) << i << "," << j;
+      EXPECT_EQ(b[36 + at], at_three_halves.radiation_damping(i, j)) << i << "," << j;
+      EXPECT_EQ(a[72 + at], (*db.added_mass_infinite_frequency)(i, j)) << i << "," << j;
+      EXPECT_EQ(b[72 + at], 0.0) << "B(∞) = 0";
+    }
+  }
+  // A15 = force in surge due to pitch motion: influenced Surge (0), radiating Pitch (4).
+  EXPECT_EQ(a[4 * 6 + 0], 105.0);
+
+  // [complex][k][h][i], the conjugate of Tethys's X (Capytaine's e^{-iωt}).
+  const std::vector<double> x = nc.doubles("excitation_force");
+  const std::vector<double> fk = nc.doubles("Froude_Krylov_force");
+  const std::vector<double> diff = nc.doubles("diffraction_force");
+  const std::vector<double> haskind = nc.doubles("excitation_force_haskind");
+  const std::size_t im = 3 * 2 * 6;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const bem::FrequencyResult& r = k == 0 ? at_half : at_three_halves;
+    for (std::size_t h = 0; h < 2; ++h) {
+      for (std::size_t i = 0; i < 6; ++i) {
+        const std::size_t at = (k * 2 + h) * 6 + i;
+        const cd tethys = r.excitation_diffraction[h](static_cast<Eigen::Index>(i));
+        const cd tethys_fk = r.froude_krylov[h](static_cast<Eigen::Index>(i));
+        EXPECT_EQ(x[at], tethys.real());
+        EXPECT_EQ(x[im + at], -tethys.imag()) << "conjugated";
+        EXPECT_EQ(fk[im + at], -tethys_fk.imag());
+        EXPECT_EQ(diff[at], (tethys - tethys_fk).real()) << "scattered part alone";
+        EXPECT_EQ(diff[im + at], -(tethys - tethys_fk).imag());
+        EXPECT_EQ(std::isnan(haskind[at]), k == 0) << "not computed at ω = 0.5: NaN";
+      }
+    }
+  }
+  for (std::size_t at = 2 * 2 * 6; at < im; ++at) EXPECT_TRUE(std::isnan(x[at])) << "no excitation at the ω = ∞ limit";
+
+  const std::vector<double> c = nc.doubles("hydrostatic_stiffness");
+  EXPECT_EQ(c[2 * 6 + 4], 35.0) << "[influenced Heave][radiating Pitch] = C35";
+  EXPECT_EQ(nc.doubles("displaced_volume"), (std::vector<double>{2.5}));
+
+  // Tethys's own convention on request.
+  NetCdfOptions wamit_phases;
+  wamit_phases.capytaine_time_convention = false;
+  write_netcdf(dir / "plus.nc", db, wamit_phases);
+  EXPECT_EQ(NcReader(dir / "plus.nc").doubles("excitation_force")[im], at_half.excitation_diffraction[0](0).imag());
+  fs::remove_all(dir);
+}
+
+TEST(NetCdf, BadDatabasesAndUnwritableFilesAreRefused) {
+  const fs::path dir = fresh_directory("refused");
+  bem::HydroDatabase db = probe_database();
+  db.frequencies[1].omega = db.frequencies[0].omega;
+  EXPECT_THROW(write_netcdf(dir / "twice.nc", db), std::invalid_argument);
+  db = probe_database();
+  db.frequencies[0].excitation_haskind.pop_back();
+  EXPECT_THROW(write_netcdf(dir / "short.nc", db), std::invalid_argument);
+  try {
+    write_netcdf(dir / "no" / "such" / "dir.nc", probe_database());
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("cannot create"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("dir.nc"), std::string::npos) << error.what();
+  }
+  EXPECT_TRUE(fs::is_empty(dir)) << "nothing left behind";
+  fs::remove_all(dir);
+}
+
+/// Standard output of a shell command and its exit status.
+std::pair<int, std::string> run(const std::string& command) {
+  std::string output;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return {-1, output};
+  char buffer[4096];
+  while (const std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
+  const int raw = pclose(pipe);
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, output};
+}
+
+/// A Python 3 that has xarray and a NetCDF-4 backend: $TETHYS_PYTHON, python3 on the PATH, or
+/// Debian's /usr/bin/python3 (where python3-xarray installs when PATH has another python3).
+std::optional<std::string> python_with_xarray() {
+  std::vector<std::string> candidates;
+  if (const char* env = std::getenv("TETHYS_PYTHON")) candidates.emplace_back(env);
+  candidates.emplace_back("python3");
+  candidates.emplace_back("/usr/bin/python3");
+  for (const std::string& python : candidates) {
+    const std::string probe = "'" + python +
+                              "' -c 'import xarray, importlib.util as u, sys; "
+                              "sys.exit(0 if u.find_spec(\"netCDF4\") or u.find_spec(\"h5netcdf\") else 1)' "
+                              ">/dev/null 2>&1";
+    if (run(probe).first == 0) return python;
+  }
+  return std::nullopt;
+}
+
+// What a Capytaine user does with a dataset: open it, select by dof names, merge the complex
+// dimension back into complex numbers (as capytaine.io.xarray.merge_complex_values does).
+constexpr const char* xarray_script = R"(
+import sys
+import numpy as np
+import xarray as xr
+
+ds = xr.open_dataset(sys.argv[1])
+
+def merge_complex(ds):
+    """Complex-valued variables from the (complex = re, im) dimension, Capytaine-style."""
+    ds = ds.copy()
+    for name in [v for v in ds.data_vars if "complex" in ds[v].dims]:
+        ds[name] = ds[name].sel(complex="re") + 1j * ds[name].sel(complex="im")
+    return ds.drop_vars("complex")
+
+def out(key, value):
+    print(key, repr(float(value)))
+
+out("A15", ds.added_mass.sel(omega=0.5, radiating_dof="Pitch", influenced_dof="Surge"))
+out("A51", ds.added_mass.sel(omega=0.5, radiating_dof="Surge", influenced_dof="Pitch"))
+out("Ainf33", ds.added_mass.sel(omega=np.inf, radiating_dof="Heave", influenced_dof="Heave"))
+out("B24", ds.radiation_damping.sel(omega=1.5, radiating_dof="Roll", influenced_dof="Sway"))
+out("C35", ds.hydrostatic_stiffness.sel(influenced_dof="Heave", radiating_dof="Pitch"))
+c = merge_complex(ds)
+x = c.excitation_force.sel(omega=1.5, influenced_dof="Heave").sel(wave_direction=np.pi / 2, method="nearest").item()
+out("X3re", x.real)
+out("X3im", x.imag)
+out("split", abs(c.Froude_Krylov_force + c.diffraction_force - c.excitation_force).max(skipna=True))
+out("limit_nan", bool(np.isnan(c.excitation_force.sel(omega=np.inf)).all()))
+out("period", ds.period.sel(omega=0.5))
+out("direction", ds.wave_direction[1])
+out("rho", ds.rho)
+out("g", ds.g)
+out("depth", ds.water_depth)
+out("attr_rho", ds.attrs["rho"])
+print("body", str(ds.body_name.values))
+print("dims", ",".join(ds.added_mass.dims))
+print("xdims", ",".join(ds.excitation_force.dims))
+print("coords", ",".join(n for n in ["rho", "g", "water_depth", "body_name", "period"] if n in ds.coords))
+print("complex_dtype", c.excitation_force.dtype)
+)";
+
+TEST(NetCdf, XarrayOpensItAsACapytaineDataset) {
+  const std::optional<std::string> python = python_with_xarray();
+  if (!python) {
+    GTEST_SKIP() << "no python3 with xarray and netCDF4 (Debian: apt-get install python3-xarray python3-netcdf4; "
+                    "or set TETHYS_PYTHON); scripts/setup.sh installs them";
+  }
+  const fs::path dir = fresh_directory("xarray");
+  const bem::HydroDatabase db = probe_database();
+  write_netcdf(dir / "probe.nc", db);
+  {
+    std::ofstream script(dir / "check.py");
+    script << xarray_script;
+  }
+  const std::pair<int, std::string> result = run("'" + *python + "' '" + (dir / "check.py").string() + "' '" +
+                                                 (dir / "probe.nc").string() + "' 2>&1");
+  const int status = result.first;
+  const std::string& output = result.second;
+  ASSERT_EQ(status, 0) << output;
+  std::map<std::string, std::string> printed;
+  std::istringstream lines(output);
+  for (std::string line; std::getline(lines, line);) {
+    const std::size_t space = line.find(' ');
+    if (space != std::string::npos) printed[line.substr(0, space)] = line.substr(space + 1);
+  }
+  const auto number = [&](const std::string& key) {
+    EXPECT_TRUE(printed.count(key)) << "no '" << key << "' in:\n" << output;
+    return printed.count(key) ? std::strtod(printed[key].c_str(), nullptr) : std::nan("");
+  };
+  const bem::FrequencyResult& at_half = db.frequencies[1];
+  const bem::FrequencyResult& at_three_halves = db.frequencies[0];
+  // repr(float) prints the shortest string that reads back as the same double: exact equality.
+  EXPECT_EQ(number("A15"), at_half.added_mass(0, 4)) << "force in surge due to pitch";
+  EXPECT_EQ(number("A51"), at_half.added_mass(4, 0));
+  EXPECT_EQ(number("Ainf33"), (*db.added_mass_infinite_frequency)(2, 2));
+  EXPECT_EQ(number("B24"), at_three_halves.radiation_damping(1, 3));
+  EXPECT_EQ(number("C35"), db.hydrostatics.stiffness(2, 4));
+  const cd x = at_three_halves.excitation_diffraction[1](2);
+  EXPECT_EQ(number("X3re"), x.real());
+  EXPECT_EQ(number("X3im"), -x.imag()) << "Capytaine's e^{-iωt}: the conjugate";
+  EXPECT_LE(number("split"), 1e-12) << "excitation = Froude-Krylov + diffraction";
+  EXPECT_EQ(number("limit_nan"), 1.0);
+  EXPECT_DOUBLE_EQ(number("period"), 2 * std::numbers::pi / 0.5);
+  EXPECT_DOUBLE_EQ(number("direction"), std::numbers::pi / 2);
+  EXPECT_EQ(number("rho"), 1000.0);
+  EXPECT_EQ(number("g"), 9.81);
+  EXPECT_EQ(number("depth"), 50.0);
+  EXPECT_EQ(number("attr_rho"), 1000.0);
+  EXPECT_EQ(printed["body"], "probe");
+  EXPECT_EQ(printed["dims"], "omega,radiating_dof,influenced_dof");
+  EXPECT_EQ(printed["xdims"], "complex,omega,wave_direction,influenced_dof");
+  EXPECT_EQ(printed["coords"], "rho,g,water_depth,body_name,period") << "scalar and non-index coordinates";
+  EXPECT_EQ(printed["complex_dtype"], "complex128");
+  fs::remove_all(dir);
+}
+
+TEST(NetCdf, TethysSolveWritesNameNcAgreeingWithItsWamitFiles) {
+  const fs::path dir = fresh_directory("solve");
+  const fs::path mesh = dir / "box.gdf";
+  {
+    // An open 2 m × 2 m box of draft 1 m (5 panels, normals out of the body).
+    std::ofstream out(mesh);
+    out << "box 2 x 2 x 1 m\n1.0 9.80665\n0 0\n5\n"
+           "-1 -1 -1  -1 1 -1  1 1 -1  1 -1 -1\n"
+           "1 -1 -1  1 1 -1  1 1 0  1 -1 0\n"
+           "-1 -1 -1  -1 -1 0  -1 1 0  -1 1 -1\n"
+           "-1 1 -1  -1 1 0  1 1 0  1 1 -1\n"
+           "-1 -1 -1  1 -1 -1  1 -1 0  -1 -1 0\n";
+  }
+  const fs::path out = dir / "out";
+  const auto [status, output] = run(std::string("'") + TETHYS_BINARY + "' solve --mesh '" + mesh.string() +
+                                    "' --out '" + out.string() + "' --omega 0.8,1.6 --heading 0,45 2>&1");
+  ASSERT_EQ(status, 0) << output;
+  ASSERT_TRUE(fs::exists(out / "box.nc")) << output;
+
+  const bem::HydroDatabase wamit = read_wamit(out / "box", WamitScales{});  // ρ, g, ULEN of the run
+  const NcReader nc(out / "box.nc");
+  ASSERT_EQ(nc.doubles("omega").size(), 2u);
+  ASSERT_EQ(wamit.frequencies.size(), 2u);
+  const std::vector<double> a = nc.doubles("added_mass"), x = nc.doubles("excitation_force");
+  const std::vector<double> c = nc.doubles("hydrostatic_stiffness");
+  // The WAMIT files carry 7 digits (5.1e-7 relative) and leave out pairs below 1e-12 of the
+  // largest diagonal term, which the NetCDF file keeps.
+  const auto expect_close = [](double nc_value, double wamit_value, double floor, const std::string& what) {
+    EXPECT_NEAR(nc_value, wamit_value, 5.1e-7 * std::abs(nc_value) + floor) << what;
+  };
+  for (std::size_t k = 0; k < 2; ++k) {
+    const bem::FrequencyResult& r = wamit.frequencies[k];
+    EXPECT_NEAR(nc.doubles("omega")[k], r.omega, 5.1e-7 * r.omega);
+    const double floor = 1e-12 * r.added_mass.diagonal().cwiseAbs().maxCoeff();
+    for (int i = 0; i < 6; ++i) {
+      for (int j = 0; j < 6; ++j) {
+        expect_close(a[k * 36 + static_cast<std::size_t>(j * 6 + i)], r.added_mass(i, j), floor,
+                     "A" + std::to_string(i + 1) + std::to_string(j + 1));
+      }
+      for (std::size_t h = 0; h < 2; ++h) {
+        const cd xw = r.excitation_diffraction[h](i);
+        const std::size_t at = (k * 2 + h) * 6 + static_cast<std::size_t>(i);
+        const double x_floor = 1e-9 * r.excitation_diffraction[h].cwiseAbs().maxCoeff();
+        expect_close(x[at], xw.real(), x_floor, "Re X" + std::to_string(i + 1));
+        expect_close(x[2 * 2 * 6 + at], -xw.imag(), x_floor, "Im X" + std::to_string(i + 1) + " (conjugate)");
+      }
+    }
+  }
+  expect_close(c[2 * 6 + 2], wamit.hydrostatics.stiffness(2, 2), 0.0, "C33");
+  EXPECT_NEAR(c[2 * 6 + 2], 1025 * 9.80665 * 4.0, 1e-6 * c[14]) << "ρ g × waterplane area 4 m²";
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace tethys::io
