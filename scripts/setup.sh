@@ -6,7 +6,7 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-"$here/build"}
 packages=(build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev libopenblas-dev liblapacke-dev
           libcgal-dev libassimp-dev libembree-dev libnetcdf-dev libnetcdf-c++4-dev
-          libgtest-dev libgmock-dev libbenchmark-dev)
+          libgtest-dev libgmock-dev libbenchmark-dev python3-xarray python3-netcdf4)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
