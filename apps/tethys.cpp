@@ -2,9 +2,12 @@
 // Bad input: one line "tethys: ..." on standard error and exit status 2; other failures exit 1.
 #include "apps/cli_options.hpp"
 
+#include "bem/health_checks.hpp"
 #include "bem/solver.hpp"
+#include "io/health_report.hpp"
 #include "io/mesh_readers.hpp"
 #include "io/netcdf_writer.hpp"
+#include "io/run_record.hpp"
 #include "io/wamit_writer.hpp"
 #include "mesher/errors.hpp"
 #include "mesher/mesh_checks.hpp"
@@ -14,8 +17,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +30,10 @@ using namespace tethys;
 
 constexpr int exit_bad_input = 2;
 constexpr int exit_failure = 1;
+/// Exit status of a run stopped by the test hook TETHYS_STOP_AFTER (see stop_after()).
+constexpr int exit_stopped = 3;
+/// At most this many health-check WARNING lines while solving; the rest are in NAME.health.txt.
+constexpr std::size_t max_health_warnings = 10;
 constexpr double standard_gravity = 9.80665;  // [m/s^2]
 
 void say(const std::string& line) { std::fprintf(stderr, "tethys: %s\n", line.c_str()); }
@@ -110,11 +119,47 @@ bem::SymmetryPlanes symmetry_planes(const std::optional<cli::Symmetry>& asked, c
   return {mesh.symmetric_about_yz, mesh.symmetric_about_xz};
 }
 
-int solve(const cli::SolveOptions& options) {
-  if (options.lid) {
-    say("--lid (irregular-frequency removal) is not yet supported; it comes with the mesher's waterplane lids");
-    return exit_bad_input;
+/// Test-only hook (tests/resume_test.cpp): TETHYS_STOP_AFTER=N makes `tethys solve` stop with
+/// exit status 3 after solving and writing N frequencies, as if it had been killed there, so a test
+/// can check --resume. Not for users; unset, it does nothing.
+std::optional<std::size_t> stop_after() {
+  const char* text = std::getenv("TETHYS_STOP_AFTER");
+  if (text == nullptr || *text == '\0') return std::nullopt;
+  char* end = nullptr;
+  const long value = std::strtol(text, &end, 10);
+  if (*end != '\0' || value < 1) {
+    throw InputError(std::string("TETHYS_STOP_AFTER (a test hook) must be a whole number >= 1, got '") + text + "'");
   }
+  return static_cast<std::size_t>(value);
+}
+
+std::string planes_name(const bem::SymmetryPlanes& planes) {
+  if (planes.x && planes.y) return "xy";
+  if (planes.x) return "x";
+  if (planes.y) return "y";
+  return "none";
+}
+
+/// Everything that determines the numbers of a run, for NAME.run.json and --resume.
+io::RunSettings run_settings(const cli::SolveOptions& options, const PanelMesh& mesh, const bem::Environment& environment,
+                             double ulen, const bem::SymmetryPlanes& planes) {
+  io::RunSettings settings;
+  settings.mesh_path = options.mesh;
+  settings.mesh_fingerprint = io::mesh_fingerprint(mesh);
+  settings.panels = mesh.size();
+  settings.ulen = ulen;
+  settings.omega = options.omega;
+  settings.heading_deg = options.heading_deg;
+  settings.depth = environment.depth;
+  settings.rho = environment.rho;
+  settings.g = environment.g;
+  settings.reference_point = options.reference_point;
+  settings.symmetry = planes_name(planes);
+  settings.lid = options.lid;
+  return settings;
+}
+
+int solve(const cli::SolveOptions& options) {
 
   io::MeshFile file;
   try {
@@ -155,6 +200,7 @@ int solve(const cli::SolveOptions& options) {
     bem::SolverOptions solver_options;
     solver_options.threads = options.threads;
     solver_options.symmetry = planes;
+    solver_options.remove_irregular_frequencies = options.lid;
     solver_options.reference_point =
         Vec3(options.reference_point[0], options.reference_point[1], options.reference_point[2]);
     bem::BemSolver solver(mesh, environment, solver_options);
@@ -162,14 +208,44 @@ int solve(const cli::SolveOptions& options) {
     say("mesh " + name + ": " + std::to_string(n) + " panels" +
         (order > 1 ? ", " + std::to_string(order) + " symmetric systems of " + std::to_string(n / order) + " unknowns" : std::string()) +
         ", " + bytes(static_cast<double>(bem::BemSolver::required_memory(n, order))) + " of matrices");
-    io::WamitWriter writer(options.out, name, environment, options.heading_deg, ulen);
+
+    // The run record first, marked incomplete until the end, so that a run killed at any point
+    // leaves no files that look complete; --resume continues from the last complete frequency.
+    const std::filesystem::path out(options.out);
+    const io::RunSettings settings = run_settings(options, mesh, environment, ulen, planes);
+    const std::optional<std::size_t> stop = stop_after();
+    io::ResumePoint resume;
+    if (options.resume) {
+      resume = io::prepare_resume(out, name, settings);
+      if (!resume.earlier_run) {
+        say("--resume: no earlier run of " + name + " in " + out.string() + "; starting from the first frequency");
+      } else if (resume.earlier_complete && resume.complete_frequencies == options.omega.size()) {
+        say("--resume: all " + counted(options.omega.size(), "frequency", "frequencies") + " of " + name +
+            " are already in " + out.string() + "; nothing to solve");
+        return 0;
+      } else {
+        say("resuming: " + std::to_string(resume.complete_frequencies) + " of " +
+            counted(options.omega.size(), "frequency", "frequencies") + " already in " + out.string());
+      }
+    } else if (const auto existing = io::existing_results(out, name); !existing.empty()) {
+      say("note: " + out.string() + " already holds results of " + name + " (" + existing.front().filename().string() +
+          (existing.size() > 1 ? " and " + std::to_string(existing.size() - 1) + " more" : std::string()) +
+          "); they are overwritten (--resume continues an interrupted run instead)");
+    }
+    const std::size_t done = resume.complete_frequencies;
+    const bool append = done > 0;
+    io::write_run_record(out, name, settings, false);
+    io::WamitWriter writer(options.out, name, environment, options.heading_deg, ulen, append);
     writer.write_hydrostatics(solver.hydrostatics());
+    const bem::HealthThresholds limits;
+    io::HealthReportWriter health(out, name, limits, !append);
+    io::ResultCheckpoint checkpoint(out, name, !append);
 
     say("solving " + counted(options.omega.size(), "frequency", "frequencies") + " x " +
         counted(options.heading_deg.size(), "heading", "headings") + ", depth " +
         (environment.infinite_depth() ? std::string("inf") : general(environment.depth) + " m") +
         ", rho = " + general(environment.rho) + " kg/m^3, g = " + general(environment.g) + " m/s^2");
-    Progress bar(options.omega.size());
+    Progress bar(options.omega.size() - done);
     progress = &bar;
     // NAME.nc (Capytaine layout) is written once at the end from the collected results; the WAMIT
     // files above stream, so an interrupted run still keeps every finished frequency.
@@ -179,17 +255,40 @@ int solve(const cli::SolveOptions& options) {
     database.reference_point = solver_options.reference_point;
     database.heading_deg = options.heading_deg;
     database.hydrostatics = solver.hydrostatics();
-    for (std::size_t k = 0; k < options.omega.size(); ++k) {
+    database.frequencies = std::move(resume.results);  // the frequencies an earlier run solved
+    std::size_t health_warnings = 0;
+    for (std::size_t k = done; k < options.omega.size(); ++k) {
       bem::FrequencyResult result = solver.solve(options.omega[k], options.heading_deg);
       writer.write(result);
+      const bem::HealthReport report = bem::check_health(result, mesh, environment, solver_options.reference_point, limits);
+      health.write(report);
+      checkpoint.write(result);
       result.radiation_potential.resize(0, 0);  // N-sized, not needed for NAME.nc
       result.diffraction_potential.resize(0, 0);
       database.frequencies.push_back(std::move(result));
-      bar.done(k + 1, options.omega[k]);
+      bar.done(k + 1 - done, options.omega[k]);
+      if (!report.ok() && health_warnings < max_health_warnings) {
+        bar.interrupt();
+        std::string line = "WARNING: health check at omega = " + general(options.omega[k]) + " rad/s: ";
+        for (std::size_t f = 0; f < report.failures.size(); ++f) line += (f ? "; " : "") + report.failures[f];
+        say(line);
+        if (++health_warnings == max_health_warnings) {
+          say("WARNING: further health-check failures are listed in " + health.path().string() + " only");
+        }
+      }
+      if (stop && k + 1 - done == *stop && k + 1 < options.omega.size()) {
+        bar.interrupt();
+        say("TETHYS_STOP_AFTER=" + std::to_string(*stop) + " (a test hook): stopped after " +
+            counted(*stop, "frequency", "frequencies") + "; the run is incomplete (--resume continues it)");
+        return exit_stopped;
+      }
     }
     progress = nullptr;
     const std::filesystem::path netcdf = std::filesystem::path(options.out) / (name + ".nc");
     io::write_netcdf(netcdf, database);
+    health.finish();
+    for (const std::string& line : health.summary()) say(line);
+    io::write_run_record(out, name, settings, true);
     say("wrote " + writer.path("1").string() + ", .2, .3, .hst, .nc in " + duration(bar.seconds_since_start()));
   } catch (const InputError& error) {
     if (progress) progress->interrupt();

@@ -42,6 +42,9 @@ struct FrequencyResult {
   Eigen::MatrixXcd radiation_potential;
   /// Total diffraction potential φ_I + φ_S per unit wave amplitude at the centroids, N × headings.
   Eigen::MatrixXcd diffraction_potential;
+  /// Wall-clock seconds of this frequency's solve: influence-matrix assembly, LU factorisations and
+  /// back-substitutions, and everything (assembly + LU + right-hand sides + forces).
+  double assembly_seconds{0}, factorisation_seconds{0}, total_seconds{0};
 };
 
 /// A whole run: inputs that define it and the per-frequency results in solve order.

@@ -14,6 +14,7 @@
 
 #include "bem/green_function.hpp"
 #include "bem/incident_wave.hpp"
+#include "bem/lid_points.hpp"
 #include "bem/rankine.hpp"
 #include "mesher/errors.hpp"
 #include "mesher/mesh_checks.hpp"
@@ -21,6 +22,7 @@
 #include <lapacke.h>
 #include <omp.h>
 
+#include <chrono>
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -28,6 +30,9 @@
 #include <unordered_map>
 #include <array>
 #include <fstream>
+
+// OpenBLAS's own thread count (the LU); declared here to avoid including its cblas.h.
+extern "C" void openblas_set_num_threads(int num_threads);
 
 namespace tethys::bem {
 namespace {
@@ -143,6 +148,31 @@ SymmetryGroup make_symmetry_group(const PanelMesh& mesh, SymmetryPlanes planes) 
   return g;
 }
 
+// Base points and mirror images of the lid points under the group's operations.
+void match_lid_points(const std::vector<Vec3>& points, const SymmetryGroup& g, double size, std::vector<int>& base,
+                      std::vector<std::array<int, 4>>& image) {
+  const double tol = 1e-7 * size;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Vec3& c = points[i];
+    bool x_plane = false, y_plane = false;
+    for (int o = 0; o < g.order; ++o) x_plane |= g.sign[o][0] < 0, y_plane |= g.sign[o][1] < 0;
+    if ((x_plane && std::abs(c.x()) < tol) || (y_plane && std::abs(c.y()) < tol)) {
+      throw InputError("lid panel centroid " + std::to_string(i + 1) + " lies on a symmetry plane");
+    }
+    if ((x_plane && c.x() < 0) || (y_plane && c.y() < 0)) continue;
+    std::array<int, 4> img{static_cast<int>(i), -1, -1, -1};
+    for (int o = 1; o < g.order; ++o) {
+      const Vec3 m(g.sign[o][0] * c.x(), g.sign[o][1] * c.y(), c.z());
+      for (std::size_t j = 0; j < points.size(); ++j) {
+        if ((points[j] - m).norm() < tol) img[o] = static_cast<int>(j);
+      }
+      if (img[o] < 0) throw InputError("the lid is not symmetric: lid point " + std::to_string(i + 1) + " has no mirror image");
+    }
+    base.push_back(static_cast<int>(i));
+    image.push_back(img);
+  }
+}
+
 }  // namespace
 
 struct BemSolver::Impl {
@@ -151,13 +181,17 @@ struct BemSolver::Impl {
   SolverOptions options;
   Hydrostatics hydro;
   SymmetryGroup group;
-  std::size_t n{0}, nb{0};                                 // full and base panel counts
+  std::size_t n{0}, nb{0};                                 // full and base hull panel counts
+  std::vector<Vec3> lid_points;                            // extended-boundary-condition points (full set)
+  std::vector<int> lid_base;                               // base lid points (indices in lid_points)
+  std::vector<Vec3> collocation;                           // base hull centroids, then base lid points
+  std::size_t rows{0};                                     // nb + number of base lid points
   std::vector<PanelEdges> edges, surface_image, seabed_image;
   std::vector<std::vector<QuadraturePoint>> fine_points;   // 3×3 per panel
   std::vector<std::vector<QuadraturePoint>> force_points;  // 2×2 per panel (incident-wave integrals)
   Eigen::Matrix<double, Eigen::Dynamic, 6> normals;        // generalised normals n_j, N × 6
-  Eigen::MatrixXd rankine_source, rankine_dipole;          // frequency independent, nb × N
-  std::vector<Eigen::MatrixXcd> lhs, source;               // per parity, nb × nb, allocated once
+  Eigen::MatrixXd rankine_source, rankine_dipole;          // frequency independent, rows × N
+  std::vector<Eigen::MatrixXcd> lhs, source;               // per parity, rows × nb, allocated once
   std::vector<std::vector<lapack_int>> pivots;
 
   void build_rankine();
@@ -165,12 +199,12 @@ struct BemSolver::Impl {
 };
 
 void BemSolver::Impl::build_rankine() {
-  rankine_source.resize(nb, n);
-  rankine_dipole.resize(nb, n);
+  rankine_source.resize(rows, n);
+  rankine_dipole.resize(rows, n);
   const bool finite = !env.infinite_depth();
 #pragma omp parallel for schedule(dynamic, 4)
-  for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t>(nb); ++b) {
-    const Vec3& x = mesh.panels[group.base[b]].centroid;
+  for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t>(rows); ++b) {
+    const Vec3& x = collocation[b];
     for (std::size_t j = 0; j < n; ++j) {
       const RankineIntegrals direct = rankine_integrals(edges[j], x);
       const RankineIntegrals image = rankine_integrals(surface_image[j], x);
@@ -190,8 +224,8 @@ void BemSolver::Impl::build_rankine() {
 void BemSolver::Impl::build_wave(const WaveGreenFunction& green) {
   const int order = group.order;
 #pragma omp parallel for schedule(dynamic, 4)
-  for (std::ptrdiff_t bi = 0; bi < static_cast<std::ptrdiff_t>(nb); ++bi) {
-    const Vec3& x = mesh.panels[group.base[bi]].centroid;
+  for (std::ptrdiff_t bi = 0; bi < static_cast<std::ptrdiff_t>(rows); ++bi) {
+    const Vec3& x = collocation[bi];
     for (std::size_t bj = 0; bj < nb; ++bj) {
       std::array<cdouble, 4> s_par{}, d_par{};
       for (int o = 0; o < order; ++o) {
@@ -226,7 +260,11 @@ void BemSolver::Impl::build_wave(const WaveGreenFunction& green) {
         lhs[par](bi, bj) = -d_par[par];
       }
     }
-    for (int par = 0; par < order; ++par) lhs[par](bi, bi) += 2 * pi;
+    // Jump of the double layer: 2π on the body; 0 at lid points (inside the body, where the
+    // representation must vanish: the extended boundary condition).
+    if (bi < static_cast<std::ptrdiff_t>(nb)) {
+      for (int par = 0; par < order; ++par) lhs[par](bi, bi) += 2 * pi;
+    }
   }
 }
 
@@ -237,20 +275,27 @@ BemSolver::BemSolver(const PanelMesh& mesh, const Environment& environment, cons
   s.options = options;
   if (!(environment.rho > 0) || !(environment.g > 0)) throw InputError("density and gravity must be positive");
   if (!(environment.depth > 0)) throw InputError("water depth must be positive (or inf)");
-  for (std::size_t i = 0; i < mesh.size(); ++i) {
-    if (mesh.kind[i] == PanelKind::lid) {
-      throw InputError("panel " + std::to_string(i + 1) + " is a lid panel: irregular-frequency lids are not supported yet");
-    }
-  }
   MeshCheckOptions check;
   check.depth = environment.depth;
   (void)check_mesh(mesh, check);  // throws InputError on a mesh that cannot be solved
-  s.mesh = mesh;
-  s.n = mesh.size();
-  s.hydro = compute_hydrostatics(mesh, environment.rho, environment.g, options.reference_point);
+  // Hull panels carry the unknowns; lid panels only give extended-boundary-condition points.
+  s.mesh.name = mesh.name;
+  s.mesh.symmetric_about_xz = mesh.symmetric_about_xz;
+  s.mesh.symmetric_about_yz = mesh.symmetric_about_yz;
+  for (std::size_t i = 0; i < mesh.size(); ++i) {
+    if (mesh.kind[i] == PanelKind::lid) {
+      if (options.remove_irregular_frequencies) s.lid_points.push_back(mesh.panels[i].centroid);
+    } else {
+      s.mesh.add(mesh.panels[i], mesh.member[i], mesh.kind[i]);
+    }
+  }
+  if (options.remove_irregular_frequencies && s.lid_points.empty()) s.lid_points = waterplane_points(s.mesh);
+  const PanelMesh& hull = s.mesh;
+  s.n = hull.size();
+  s.hydro = compute_hydrostatics(hull, environment.rho, environment.g, options.reference_point);
   s.normals.resize(s.n, 6);
   for (std::size_t i = 0; i < s.n; ++i) {
-    const Panel& p = mesh.panels[i];
+    const Panel& p = hull.panels[i];
     s.edges.push_back(make_panel_edges(p));
     s.surface_image.push_back(make_panel_edges(reflected_panel(p, 0.0)));
     if (!environment.infinite_depth()) s.seabed_image.push_back(make_panel_edges(reflected_panel(p, -environment.depth)));
@@ -260,14 +305,26 @@ BemSolver::BemSolver(const PanelMesh& mesh, const Environment& environment, cons
     const Vec3 m = r.cross(p.normal);
     s.normals.row(i) << p.normal.x(), p.normal.y(), p.normal.z(), m.x(), m.y(), m.z();
   }
-  if (options.threads > 0) omp_set_num_threads(options.threads);
+  if (options.threads > 0) {
+    omp_set_num_threads(options.threads);
+    openblas_set_num_threads(options.threads);
+  }
   const SymmetryPlanes planes = options.symmetry.value_or(SymmetryPlanes{mesh.symmetric_about_yz, mesh.symmetric_about_xz});
-  s.group = make_symmetry_group(mesh, planes);
+  s.group = make_symmetry_group(hull, planes);
   s.nb = s.group.base.size();
-  check_memory(required_memory(s.n, s.group.order));
+  for (int b : s.group.base) s.collocation.push_back(hull.panels[b].centroid);
+  if (!s.lid_points.empty()) {
+    double size = 0;
+    for (const Panel& p : hull.panels) size = std::max(size, p.centroid.cwiseAbs().maxCoeff() + p.diameter);
+    std::vector<std::array<int, 4>> lid_image;
+    match_lid_points(s.lid_points, s.group, size, s.lid_base, lid_image);
+    for (int b : s.lid_base) s.collocation.push_back(s.lid_points[b]);
+  }
+  s.rows = s.collocation.size();
+  check_memory(required_memory(s.n, s.group.order) * s.rows / s.nb);
   s.build_rankine();
-  s.lhs.assign(s.group.order, Eigen::MatrixXcd(s.nb, s.nb));
-  s.source.assign(s.group.order, Eigen::MatrixXcd(s.nb, s.nb));
+  s.lhs.assign(s.group.order, Eigen::MatrixXcd(s.rows, s.nb));
+  s.source.assign(s.group.order, Eigen::MatrixXcd(s.rows, s.nb));
   s.pivots.assign(s.group.order, std::vector<lapack_int>(s.nb));
 }
 
@@ -290,11 +347,14 @@ FrequencyResult BemSolver::solve(double omega, const std::vector<double>& headin
     msg << "wave frequency must be positive and finite, got omega = " << omega << " rad/s";
     throw InputError(msg.str());
   }
+  const auto t_start = std::chrono::steady_clock::now();
   const double K = omega * omega / s.env.g;
   const std::unique_ptr<WaveGreenFunction> green =
       s.env.infinite_depth() ? make_deep_water_green(K) : make_finite_depth_green(K, s.env.depth);
   const double k = green->wavenumber();
   s.build_wave(*green);
+  const auto t_assembled = std::chrono::steady_clock::now();
+  double lu_seconds = 0;
 
   const std::size_t nh = heading_deg.size();
   const Eigen::Index n = static_cast<Eigen::Index>(s.n);
@@ -326,13 +386,24 @@ FrequencyResult BemSolver::solve(double omega, const std::vector<double>& headin
       for (int o = 0; o < g.order; ++o) sigma_p.row(b) += (g.character[par][o] / g.order) * sigma.row(g.image[b][o]);
     }
     Eigen::MatrixXcd phi_p = -(s.source[par] * sigma_p);
-    lapack_int info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, nb, nb, reinterpret_cast<lapack_complex_double*>(s.lhs[par].data()),
-                                     nb, s.pivots[par].data());
-    if (info != 0) throw std::runtime_error("BEM influence matrix is singular at omega = " + std::to_string(omega));
-    info = LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', nb, static_cast<lapack_int>(m),
-                          reinterpret_cast<const lapack_complex_double*>(s.lhs[par].data()), nb, s.pivots[par].data(),
-                          reinterpret_cast<lapack_complex_double*>(phi_p.data()), nb);
-    if (info != 0) throw std::runtime_error("LU back-substitution failed");
+    const auto t_lu = std::chrono::steady_clock::now();
+    const lapack_int rows = static_cast<lapack_int>(s.rows);
+    if (s.rows == s.nb) {
+      lapack_int info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, nb, nb, reinterpret_cast<lapack_complex_double*>(s.lhs[par].data()),
+                                       nb, s.pivots[par].data());
+      if (info != 0) throw std::runtime_error("BEM influence matrix is singular at omega = " + std::to_string(omega));
+      info = LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', nb, static_cast<lapack_int>(m),
+                            reinterpret_cast<const lapack_complex_double*>(s.lhs[par].data()), nb, s.pivots[par].data(),
+                            reinterpret_cast<lapack_complex_double*>(phi_p.data()), nb);
+      if (info != 0) throw std::runtime_error("LU back-substitution failed");
+    } else {
+      // Body and lid equations together, least squares by Householder QR (LAPACK zgels).
+      const lapack_int info = LAPACKE_zgels(LAPACK_COL_MAJOR, 'N', rows, nb, static_cast<lapack_int>(m),
+                                            reinterpret_cast<lapack_complex_double*>(s.lhs[par].data()), rows,
+                                            reinterpret_cast<lapack_complex_double*>(phi_p.data()), rows);
+      if (info != 0) throw std::runtime_error("least-squares solve with the lid failed at omega = " + std::to_string(omega));
+    }
+    lu_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_lu).count();
     if (par == 0) rhs.setZero();
     for (Eigen::Index b = 0; b < nb; ++b) {
       for (int o = 0; o < g.order; ++o) rhs.row(g.image[b][o]) += g.character[par][o] * phi_p.row(b);
@@ -382,6 +453,9 @@ FrequencyResult BemSolver::solve(double omega, const std::vector<double>& headin
     out.excitation_diffraction.push_back(iwr * (fk + scattered));
     out.excitation_haskind.push_back(iwr * haskind);
   }
+  out.assembly_seconds = std::chrono::duration<double>(t_assembled - t_start).count();
+  out.factorisation_seconds = lu_seconds;
+  out.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return out;
 }
 

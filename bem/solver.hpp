@@ -27,6 +27,11 @@ struct SolverOptions {
   /// must be symmetric about each plane (checked panel by panel). With k planes the system splits
   /// into 2^k independent ones of N/2^k unknowns (same results, less work).
   std::optional<SymmetryPlanes> symmetry;
+  /// Remove irregular frequencies (WAMIT's IRR, Capytaine's lid): the extended boundary condition
+  /// — the interior representation must vanish on the body's waterplane — imposed at the lid
+  /// panels' centroids (PanelKind::lid) or, without lid panels, at points generated inside the
+  /// waterline; the over-determined system is solved by least squares (QR).
+  bool remove_irregular_frequencies{false};
 };
 
 /// Owns the frequency-independent parts of a mesh (geometry, Rankine integrals) and the work

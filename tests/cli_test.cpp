@@ -255,8 +255,12 @@ TEST(CliRun, LaterCommandsAreNotAvailableYet) {
   }
 }
 
-TEST(CliRun, LidIsNotYetSupported) {
-  expect_one_line_error("solve --mesh a.gdf --out d --lid", "--lid (irregular-frequency removal) is not yet supported");
+// The 5-panel box's waterplane is one panel wide: no lid point fits half a spacing from its edges.
+TEST(CliRun, LidOnATooCoarseWaterplaneIsRefused) {
+  const fs::path dir = scratch("lid");
+  const fs::path mesh = write_box_gdf(dir);
+  expect_one_line_error("solve --mesh '" + mesh.string() + "' --out '" + (dir / "out").string() + "' --lid",
+                        "too small for a lid");
 }
 
 TEST(CliRun, UnreadableMeshFile) {

@@ -1,0 +1,84 @@
+// End-to-end timing of the BEM on truncated-cylinder meshes of about 500, 2000 and 4000 panels,
+// full and with two planes of symmetry, 10 frequencies, 6 radiation + 1 diffraction problems, on
+// 1 and 2 threads. Prints per frequency the total, assembly, LU and the rest, the LU's GFLOP/s and
+// the total's ratio to a bare OpenBLAS zgetrf of the same N timed in the same run.
+// Usage: bench_solve [max_panels] (default 4100) — writes a Markdown table to stdout.
+#include "bem/solver.hpp"
+#include "mesher/primitive_shapes.hpp"
+
+#include <lapacke.h>
+#include <omp.h>
+
+#include <chrono>
+#include <complex>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <vector>
+
+extern "C" void openblas_set_num_threads(int num_threads);
+
+namespace {
+
+using namespace tethys;
+
+double bare_lu_seconds(int n) {
+  std::vector<std::complex<double>> a(static_cast<std::size_t>(n) * n);
+  std::vector<lapack_int> piv(n);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  double best = 1e30;
+  for (int rep = 0; rep < 2; ++rep) {
+    for (auto& x : a) x = {u(rng), u(rng)};
+    for (int k = 0; k < n; ++k) a[static_cast<std::size_t>(k) * n + k] += 2.0 * n;
+    const auto t0 = std::chrono::steady_clock::now();
+    LAPACKE_zgetrf(LAPACK_COL_MAJOR, n, n, reinterpret_cast<lapack_complex_double*>(a.data()), n, piv.data());
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return best;
+}
+
+struct MeshSize {
+  int azimuth, vertical, radial;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::size_t max_panels = argc > 1 ? std::strtoul(argv[1], nullptr, 10) : 4100;
+  const std::vector<MeshSize> sizes{{32, 12, 4}, {64, 24, 8}, {92, 34, 10}};
+  std::printf("| panels | symmetry | threads | total s | assembly s | LU s | rest s | LU GFLOP/s | bare zgetrf(N) s | total / bare LU |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const MeshSize& m : sizes) {
+    const PanelMesh mesh = make_vertical_cylinder(1.0, 1.5, m.azimuth, m.vertical, m.radial, true);
+    const int n = static_cast<int>(mesh.size());
+    if (static_cast<std::size_t>(n) > max_panels) break;
+    for (int threads : {1, 2}) {
+      omp_set_num_threads(threads);
+      openblas_set_num_threads(threads);
+      const double bare = bare_lu_seconds(n);
+      for (bool sym : {false, true}) {
+        bem::SolverOptions options;
+        options.threads = threads;
+        options.symmetry = bem::SymmetryPlanes{sym, sym};
+        bem::BemSolver solver(mesh, bem::Environment{}, options);
+        double total = 0, assembly = 0, lu = 0;
+        const int frequencies = 10;
+        for (int k = 0; k < frequencies; ++k) {
+          const bem::FrequencyResult r = solver.solve(0.4 + 0.3 * k, {0.0});
+          total += r.total_seconds;
+          assembly += r.assembly_seconds;
+          lu += r.factorisation_seconds;
+        }
+        total /= frequencies, assembly /= frequencies, lu /= frequencies;
+        const int order = solver.symmetry_order();
+        const double nb = static_cast<double>(n) / order;
+        const double gflops = order * 8.0 / 3.0 * nb * nb * nb / 1e9 / lu;
+        std::printf("| %d | %s | %d | %.3f | %.3f | %.3f | %.3f | %.1f | %.3f | %.2f |\n", n, sym ? "x, y" : "none", threads,
+                    total, assembly, lu, total - assembly - lu, gflops, bare, total / bare);
+        std::fflush(stdout);
+      }
+    }
+  }
+  return 0;
+}
