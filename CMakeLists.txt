@@ -25,6 +25,9 @@ find_package(LAPACK REQUIRED)
 find_library(LAPACKE_LIBRARY NAMES lapacke REQUIRED)
 find_path(LAPACKE_INCLUDE_DIR NAMES lapacke.h PATH_SUFFIXES openblas REQUIRED)
 find_package(assimp REQUIRED)
+# The space-frame mesher (mesher/ only): CGAL for booleans and clipping, Embree for ray queries.
+find_package(CGAL REQUIRED)
+find_package(embree 3 REQUIRED)
 
 enable_testing()
 
