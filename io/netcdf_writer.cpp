@@ -55,10 +55,11 @@ class NcFile final {
     return dim;
   }
 
-  /// A double variable over `dims` (empty = scalar), NaN as _FillValue (as xarray writes floats).
-  int doubles(const char* name, const std::vector<int>& dims, const std::vector<double>& values) {
+  /// A double variable over `dims` (empty = scalar), NaN as _FillValue (as xarray writes floats)
+  /// unless `fill` is false (index coordinates, which CF says have no missing values).
+  int doubles(const char* name, const std::vector<int>& dims, const std::vector<double>& values, bool fill = true) {
     const int var = define(name, NC_DOUBLE, dims);
-    check(nc_def_var_fill(id_, var, 0, &nan), std::string("setting the fill value of ") + name);
+    if (fill) check(nc_def_var_fill(id_, var, 0, &nan), std::string("setting the fill value of ") + name);
     check(nc_put_var_double(id_, var, values.data()), std::string("writing ") + name);
     return var;
   }
@@ -161,7 +162,7 @@ void write_netcdf(const fs::path& file, const bem::HydroDatabase& db, const NetC
       wavenumber.push_back(k);
       wavelength.push_back(k == 0 ? inf : std::isinf(k) ? 0.0 : 2 * std::numbers::pi / k);
     }
-    int v = nc.doubles("omega", {d_omega}, omega);
+    int v = nc.doubles("omega", {d_omega}, omega, false);
     nc.attribute(v, "long_name", "Angular frequency");
     nc.attribute(v, "units", "rad/s");
     v = nc.doubles("period", {d_omega}, period);
@@ -176,7 +177,7 @@ void write_netcdf(const fs::path& file, const bem::HydroDatabase& db, const NetC
     if (n_headings > 0) {
       std::vector<double> direction;
       for (double deg : db.heading_deg) direction.push_back(deg * std::numbers::pi / 180.0);
-      v = nc.doubles("wave_direction", {d_dir}, direction);
+      v = nc.doubles("wave_direction", {d_dir}, direction, false);
       nc.attribute(v, "long_name", "Wave direction");
       nc.attribute(v, "units", "rad");
     }
