@@ -1,0 +1,5 @@
+# The 6-DOF motion solver: tethers, statics, natural periods, RAOs with linearised drag.
+file(GLOB TETHYS_MOTION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(tethys_motion STATIC ${TETHYS_MOTION_SOURCES})
+target_include_directories(tethys_motion PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tethys_motion PUBLIC tethys_bem)
