@@ -206,7 +206,7 @@ double wavenumber_from_deep(double K, double h) {
   return x / h;
 }
 
-std::unique_ptr<WaveGreenFunction> make_finite_depth_green(double K, double h) {
+std::unique_ptr<WaveGreenFunction> make_finite_depth_green_exact(double K, double h) {
   return std::make_unique<FiniteDepthGreen>(K, h);
 }
 

@@ -48,8 +48,22 @@ struct DeepWaterIntegral {
 [[nodiscard]] std::unique_ptr<WaveGreenFunction> make_deep_water_green(double K);
 /// Deep-water wave part by direct evaluation of the integrals (slow; the reference for the table).
 [[nodiscard]] std::unique_ptr<WaveGreenFunction> make_deep_water_green_exact(double K);
-/// Finite-depth wave part at K = ω²/g [1/m] and depth h [m].
-[[nodiscard]] std::unique_ptr<WaveGreenFunction> make_finite_depth_green(double K, double h);
+/// Finite-depth wave part at K = ω²/g [1/m] and depth h [m], by direct evaluation of the integral
+/// (R < h/2) or the eigenfunction series (R >= h/2) — slow (~10 µs); the reference for the tables.
+[[nodiscard]] std::unique_ptr<WaveGreenFunction> make_finite_depth_green_exact(double K, double h);
+
+/// Where a kernel will be asked: horizontal distances up to `max_horizontal_distance` and depths
+/// down to `min_z` (both points) [m]. Per-frequency tables are built over this range only.
+struct GreenExtent {
+  double max_horizontal_distance{0};
+  double min_z{0};
+};
+
+/// Finite-depth wave part for the solver: the exact kernel's smooth remainder after the deep-water
+/// part, which separates as A(R, z+ζ) + B(R, z−ζ), tabulated per frequency over `extent`
+/// (bem/green_finite_depth_tabulated.cpp). For K h >= 40 the sea bed changes G by less than 3e-6
+/// relative (GreenFiniteDepth.DeepWaterLimit) and the deep-water kernel is returned.
+[[nodiscard]] std::unique_ptr<WaveGreenFunction> make_finite_depth_green(double K, double h, const GreenExtent& extent);
 
 /// Propagating wavenumber k with k tanh(k h) = K (h = +inf gives K) [1/m].
 [[nodiscard]] double wavenumber_from_deep(double K, double h);

@@ -186,6 +186,7 @@ struct BemSolver::Impl {
   std::vector<int> lid_base;                               // base lid points (indices in lid_points)
   std::vector<Vec3> collocation;                           // base hull centroids, then base lid points
   std::size_t rows{0};                                     // nb + number of base lid points
+  GreenExtent extent;                                      // where the wave kernel is evaluated
   std::vector<PanelEdges> edges, surface_image, seabed_image;
   std::vector<std::vector<QuadraturePoint>> fine_points;   // 3×3 per panel
   std::vector<std::vector<QuadraturePoint>> force_points;  // 2×2 per panel (incident-wave integrals)
@@ -321,6 +322,19 @@ BemSolver::BemSolver(const PanelMesh& mesh, const Environment& environment, cons
     for (int b : s.lid_base) s.collocation.push_back(s.lid_points[b]);
   }
   s.rows = s.collocation.size();
+  {
+    Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+    double zmin = 0;
+    for (const Panel& p : hull.panels) {
+      for (int k = 0; k < p.vertex_count; ++k) {
+        lo = lo.cwiseMin(p.vertices[k].head<2>());
+        hi = hi.cwiseMax(p.vertices[k].head<2>());
+        zmin = std::min(zmin, p.vertices[k].z());
+      }
+    }
+    s.extent.max_horizontal_distance = (hi - lo).norm();
+    s.extent.min_z = zmin;
+  }
   check_memory(required_memory(s.n, s.group.order) * s.rows / s.nb);
   s.build_rankine();
   s.lhs.assign(s.group.order, Eigen::MatrixXcd(s.rows, s.nb));
@@ -350,7 +364,7 @@ FrequencyResult BemSolver::solve(double omega, const std::vector<double>& headin
   const auto t_start = std::chrono::steady_clock::now();
   const double K = omega * omega / s.env.g;
   const std::unique_ptr<WaveGreenFunction> green =
-      s.env.infinite_depth() ? make_deep_water_green(K) : make_finite_depth_green(K, s.env.depth);
+      s.env.infinite_depth() ? make_deep_water_green(K) : make_finite_depth_green(K, s.env.depth, s.extent);
   const double k = green->wavenumber();
   s.build_wave(*green);
   const auto t_assembled = std::chrono::steady_clock::now();

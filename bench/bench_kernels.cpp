@@ -47,7 +47,7 @@ void WaveGreenDeepDirect(benchmark::State& state) {
   run_kernel(state, *g, samples(1.0));
 }
 void WaveGreenFiniteDepth(benchmark::State& state) {
-  const auto g = bem::make_finite_depth_green(0.5, 12.0);
+  const auto g = bem::make_finite_depth_green_exact(0.5, 12.0);
   run_kernel(state, *g, samples(1.0));
 }
 

@@ -134,7 +134,7 @@ class FiniteDepthGreenTest : public ::testing::TestWithParam<DepthCase> {};
 // Wave part + 1/r' against the slow John integral: 1e-6 relative to |G|.
 TEST_P(FiniteDepthGreenTest, MatchesJohnIntegral) {
   const auto c = GetParam();
-  const auto green = make_finite_depth_green(c.K, c.h);
+  const auto green = make_finite_depth_green_exact(c.K, c.h);
   const WavePart w = green->evaluate(c.R, c.z, c.zeta);
   const std::complex<double> reference = john_integral(c.K, c.h, c.R, c.z, c.zeta);
   const std::complex<double> ours = w.value + 1.0 / std::hypot(c.R, c.z + c.zeta);
@@ -153,7 +153,7 @@ INSTANTIATE_TEST_SUITE_P(Cases, FiniteDepthGreenTest,
 // derivatives; and the boundary conditions hold: ∂G/∂z = K G at z = 0, ∂G/∂z = 0 at z = −h.
 TEST(GreenFiniteDepth, SeriesMeetsIntegralAndBoundaryConditions) {
   const double K = 0.7, h = 4.0;
-  const auto green = make_finite_depth_green(K, h);
+  const auto green = make_finite_depth_green_exact(K, h);
   const double Rs = 0.5 * h;
   const WavePart a = green->evaluate(Rs * (1 - 1e-9), -1.0, -2.5), b = green->evaluate(Rs, -1.0, -2.5);
   EXPECT_LT(std::abs(a.value - b.value), 1e-7 * std::abs(b.value));
@@ -186,7 +186,7 @@ TEST(GreenFiniteDepth, SeriesMeetsIntegralAndBoundaryConditions) {
 // K h = 40; at K h = 400 the two functions agree to 1e-6 relative.
 TEST(GreenFiniteDepth, DeepWaterLimit) {
   const double K = 1.0, h = 400.0;
-  const auto finite = make_finite_depth_green(K, h);
+  const auto finite = make_finite_depth_green_exact(K, h);
   const auto deep = make_deep_water_green(K);
   for (double R : {0.2, 1.0, 3.0, 15.0, 30.0}) {
     const double z = -0.4, zeta = -1.3;
@@ -237,6 +237,36 @@ TEST(DeepWaterTable, KernelMatchesExactKernel) {
     }
   }
   EXPECT_LT(worst, 1e-6);
+}
+
+}  // namespace
+
+namespace {
+
+// The per-frequency finite-depth tables against the exact kernel over the extent they cover,
+// including points on the free surface, near the sea bed and across R = h/2 where the exact
+// kernel switches from the integral to the series: 1e-6 of |G| (value) and of the gradient scale.
+TEST(FiniteDepthTable, MatchesExactKernel) {
+  for (const auto& [K, h] : {std::pair{1.0, 3.0}, std::pair{0.05, 40.0}, std::pair{0.3, 12.0}}) {
+    GreenExtent extent{2.5 * h, -h};
+    const auto fast = make_finite_depth_green(K, h, extent);
+    const auto exact = make_finite_depth_green_exact(K, h);
+    double worst = 0;
+    for (double R : {0.0, 0.013 * h, 0.21 * h, 0.4999 * h, 0.5001 * h, 0.9 * h, 2.3 * h}) {
+      for (double z : {0.0, -0.11 * h, -0.5 * h, -0.97 * h}) {
+        for (double zeta : {-0.03 * h, -0.4 * h, -0.999 * h}) {
+          const WavePart a = fast->evaluate(R, z, zeta), b = exact->evaluate(R, z, zeta);
+          const double r = std::hypot(R, z - zeta);
+          const double scale = std::abs(b.value) + 1.0 / r;
+          const double gscale = std::abs(b.d_dR) + std::abs(b.d_dz) + 1.0 / (r * r);
+          worst = std::max({worst, std::abs(a.value - b.value) / scale, std::abs(a.d_dR - b.d_dR) / gscale,
+                            std::abs(a.d_dz - b.d_dz) / gscale, std::abs(a.d_dzeta - b.d_dzeta) / gscale});
+        }
+      }
+    }
+    std::printf("finite-depth table K %.2f h %.1f: worst relative error %.2e\n", K, h, worst);
+    EXPECT_LT(worst, 1e-6) << "K " << K << " h " << h;
+  }
 }
 
 }  // namespace

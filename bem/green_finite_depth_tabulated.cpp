@@ -1,0 +1,157 @@
+// Per-frequency tables of the finite-depth wave part.
+//
+// The finite-depth wave part W(R, z, ζ) minus its deep-water part 2K f(KR, −K(z+ζ)) depends on the
+// two depths only through v = z + ζ and d = z − ζ, additively: in John's integrand every term is
+// e^{±k(v+…)} or e^{±k(d+…)} (bem/green_finite_depth.cpp), and in the eigenfunction series
+// cos μ(z+h) cos μ(ζ+h) = ½[cos μ(v+2h) + cos μ d]. So its real part is A(R, v) + B(R, d) with
+//   A(R, v) = Q(R, v, 0),  B(R, d) = Q(R, v0, d) − Q(R, v0, 0),  v0 = −D (D = the mesh's depth range),
+// each tabulated from the exact kernel on a grid of step min(h, 1/k0)/20 over the mesh's extent and
+// interpolated by cubic (4 × 4) Lagrange stencils. The log-singular deep part comes from the
+// process-wide deep-water table, and the imaginary part −π c0 J0(k0 R) is evaluated directly.
+#include "bem/green_function.hpp"
+#include "bem/special_functions.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+namespace tethys::bem {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+constexpr double deep_switch = 40.0;          // K h beyond which the deep-water kernel is used
+constexpr std::size_t max_nodes = 4'000'000;  // beyond, fall back to the exact kernel
+
+struct Node {
+  double q, q_R, q_s;  // value, ∂/∂R, ∂/∂(v or d)
+};
+
+inline void cubic_weights(double t, double w[4]) {
+  const double tm1 = t - 1, tm2 = t - 2, tp1 = t + 1;
+  w[0] = -t * tm1 * tm2 / 6;
+  w[1] = tp1 * tm1 * tm2 / 2;
+  w[2] = -tp1 * t * tm2 / 2;
+  w[3] = tp1 * t * tm1 / 6;
+}
+
+struct Grid {
+  int nR{0}, ns{0};
+  double dR{1}, ds{1}, s0{0};  // s = s0 + j ds
+  std::vector<Node> nodes;     // s fastest
+  [[nodiscard]] Node at(double R, double s) const {
+    const double u = R / dR, t = (s - s0) / ds;
+    int iu = std::clamp(static_cast<int>(u), 1, nR - 3), it = std::clamp(static_cast<int>(t), 1, ns - 3);
+    double wu[4], wt[4];
+    cubic_weights(u - iu, wu);
+    cubic_weights(t - it, wt);
+    Node out{0, 0, 0};
+    for (int a = 0; a < 4; ++a) {
+      const Node* row = &nodes[static_cast<std::size_t>(iu - 1 + a) * ns + (it - 1)];
+      double q = 0, qR = 0, qs = 0;
+      for (int b = 0; b < 4; ++b) q += wt[b] * row[b].q, qR += wt[b] * row[b].q_R, qs += wt[b] * row[b].q_s;
+      out.q += wu[a] * q, out.q_R += wu[a] * qR, out.q_s += wu[a] * qs;
+    }
+    return out;
+  }
+};
+
+class TabulatedFiniteDepthGreen final : public WaveGreenFunction {
+ public:
+  TabulatedFiniteDepthGreen(double K, double h, const GreenExtent& e, std::unique_ptr<WaveGreenFunction> exact)
+      : K_(K), h_(h), k0_(exact->wavenumber()), exact_(std::move(exact)) {
+    const double D = std::clamp(-e.min_z, 1e-6 * h, h);
+    const double step = std::min(h, 1.0 / k0_) / 20.0;
+    const double Rmax = std::max(e.max_horizontal_distance, step) + 3 * step;
+    v0_ = -D;
+    // v = z + ζ in [−2D, 0]; d = z − ζ in [0, D] (B is even in d: three mirrored nodes below 0).
+    // The stencils stay inside each grid (one-sided at its ends), so no node leaves the fluid.
+    build(A_, Rmax, step, std::max(-2 * D - 3 * step, -2 * h), 0.0, true);
+    build(B_, Rmax, step, -3 * step, D, false);
+  }
+  [[nodiscard]] bool usable() const { return !A_.nodes.empty() && !B_.nodes.empty(); }
+
+  WavePart evaluate(double R, double z, double zeta) const override {
+    const double v = z + zeta, d = z - zeta;
+    const Node a = A_.at(R, v);
+    const Node b = B_.at(R, std::abs(d));
+    const double sd = d < 0 ? -1.0 : 1.0;  // B is even in d
+    const DeepWaterIntegral f = deep_water_integral_fast(K_ * R, -K_ * v);
+    const double K2 = K_ * K_;
+    // Imaginary part −π c0 J0(k0 R), c0 the residue at k0 (bem/green_finite_depth.cpp).
+    const double k = k0_, hh = h_;
+    const double e1 = std::exp(k * (d - 2 * hh)), e2 = std::exp(-k * (d + 2 * hh));
+    const double e3 = std::exp(-k * (v + 4 * hh)), ev = std::exp(k * v), aa = std::exp(-2 * k * hh);
+    const double sres = (k + K_) / (1 - aa + 2 * hh * (k + K_) * aa);
+    const double c = sres * (ev + e1 + e2 + e3), cz = sres * k * (ev + e1 - e2 - e3), czeta = sres * k * (ev - e1 + e2 - e3);
+    const double j0 = bessel_j0(k * R), j1 = bessel_j1(k * R);
+    WavePart w;
+    w.value = {2 * K_ * f.f + a.q + b.q, -pi * c * j0};
+    w.d_dR = {2 * K2 * f.f_X + a.q_R + b.q_R, pi * c * k * j1};
+    // ∂/∂z = ∂/∂v + ∂/∂d, ∂/∂ζ = ∂/∂v − ∂/∂d.
+    w.d_dz = {-2 * K2 * f.f_Y + a.q_s + sd * b.q_s, -pi * cz * j0};
+    w.d_dzeta = {-2 * K2 * f.f_Y + a.q_s - sd * b.q_s, -pi * czeta * j0};
+    return w;
+  }
+  bool has_seabed_image() const override { return true; }
+  double wavenumber() const override { return k0_; }
+
+ private:
+  // The exact kernel's remainder Q = Re W − 2K f(KR, −Kv) and its derivatives at (R, z, ζ).
+  Node remainder(double R, double z, double zeta, bool along_v) const {
+    const WavePart w = exact_->evaluate(R, z, zeta);
+    const DeepWaterIntegral f = deep_water_integral(K_ * R, -K_ * (z + zeta));
+    const double K2 = K_ * K_;
+    const double q = w.value.real() - 2 * K_ * f.f;
+    const double qR = w.d_dR.real() - 2 * K2 * f.f_X;
+    const double qz = w.d_dz.real() + 2 * K2 * f.f_Y, qzeta = w.d_dzeta.real() + 2 * K2 * f.f_Y;
+    return {q, qR, along_v ? 0.5 * (qz + qzeta) : 0.5 * (qz - qzeta)};
+  }
+
+  void build(Grid& g, double Rmax, double step, double s_lo, double s_hi, bool along_v) {
+    g.dR = step;
+    g.ds = step;
+    g.s0 = s_lo;
+    g.nR = static_cast<int>(std::ceil(Rmax / step)) + 2;
+    g.ns = static_cast<int>(std::round((s_hi - s_lo) / step)) + 1;
+    g.ds = (s_hi - s_lo) / (g.ns - 1);
+    if (g.ns < 4) g.ns = 4, g.ds = (s_hi - s_lo) / 3;
+    if (static_cast<std::size_t>(g.nR) * g.ns > max_nodes) return;
+    g.nodes.resize(static_cast<std::size_t>(g.nR) * g.ns);
+    const double v0 = v0_;
+#pragma omp parallel for schedule(dynamic, 1)
+    for (int i = 0; i < g.nR; ++i) {
+      const double R = i * step;
+      for (int j = 0; j < g.ns; ++j) {
+        const double s = s_lo + j * g.ds;
+        Node& n = g.nodes[static_cast<std::size_t>(i) * g.ns + j];
+        if (along_v) {
+          // d = 0: z = ζ = v/2. At R = v = 0 both W and 2K f are log-infinite while their difference
+          // is smooth: take it a hair below the free surface.
+          const double v = (R < 1e-12 * step && s > -1e-6 * step) ? -1e-6 * step : s;
+          n = remainder(R, 0.5 * v, 0.5 * v, true);
+        } else {
+          const double dd = std::abs(s);
+          const Node full = remainder(R, 0.5 * (v0 + dd), 0.5 * (v0 - dd), false);
+          const Node base = remainder(R, 0.5 * v0, 0.5 * v0, false);
+          n = {full.q - base.q, full.q_R - base.q_R, s < 0 ? -full.q_s : full.q_s};
+        }
+      }
+    }
+  }
+
+  double K_, h_, k0_, v0_{0};
+  std::unique_ptr<WaveGreenFunction> exact_;
+  Grid A_, B_;
+};
+
+}  // namespace
+
+std::unique_ptr<WaveGreenFunction> make_finite_depth_green(double K, double h, const GreenExtent& extent) {
+  if (K * h >= deep_switch) return make_deep_water_green(K);
+  auto table = std::make_unique<TabulatedFiniteDepthGreen>(K, h, extent, make_finite_depth_green_exact(K, h));
+  if (!table->usable()) return make_finite_depth_green_exact(K, h);
+  return table;
+}
+
+}  // namespace tethys::bem
