@@ -26,7 +26,7 @@ std::string shown(double value) {
 const std::vector<std::string> solve_value_flags{"--mesh",    "--out",     "--omega", "--heading",
                                                  "--depth",   "--rho",     "--g",     "--threads",
                                                  "--symmetry", "--ref"};
-const std::vector<std::string> solve_switch_flags{"--lid", "--help"};
+const std::vector<std::string> solve_switch_flags{"--lid", "--resume", "--help"};
 
 const std::vector<std::string> command_words{"solve", "mesh", "analyse", "demo", "help"};
 const std::vector<std::string> top_level_flags{"--help", "--version"};
@@ -161,7 +161,7 @@ SolveOptions parse_solve(const std::vector<std::string>& args, std::size_t first
     if (!seen.insert(flag).second) throw InputError(flag + " given twice");
     if (is_switch) {
       if (inline_value) throw InputError(flag + " takes no value (got '" + value + "')");
-      options.lid = true;  // --help returned above; --lid is the only other switch
+      (flag == "--resume" ? options.resume : options.lid) = true;  // --help returned above
       continue;
     }
     if (!inline_value) {
@@ -344,7 +344,13 @@ std::string usage(Command topic) {
            "  --ref X,Y,Z            reference point of rotations and moments [m] (default 0,0,0)\n"
            "  --symmetry none|x|y|xy planes of symmetry (x: about x = 0, WAMIT ISX; y: about y = 0,\n"
            "                         ISY); checked against the mesh, the full mesh is solved\n"
-           "  --lid                  irregular-frequency removal (not yet supported)\n";
+           "  --lid                  irregular-frequency removal (not yet supported)\n"
+           "  --resume               continue an interrupted run in DIR: keep its complete\n"
+           "                         frequencies, solve the rest (same settings required)\n"
+           "\n"
+           "Without --resume, results already in DIR are overwritten. DIR also gets NAME.run.json\n"
+           "(the settings; \"status\": \"complete\" once finished), NAME.health.txt (numerical\n"
+           "checks per frequency) and NAME.results.txt (full-precision results for --resume).\n";
   }
   if (topic == Command::mesh || topic == Command::analyse || topic == Command::demo) {
     return "usage: tethys " + command_name(topic) +

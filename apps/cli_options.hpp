@@ -31,6 +31,7 @@ struct SolveOptions {
   std::optional<double> g;          ///< --g [m/s^2]; unset: the mesh file's GRAV, else 9.80665
   int threads{0};                   ///< OpenMP threads; 0 = all cores
   bool lid{false};                  ///< --lid (irregular-frequency removal)
+  bool resume{false};               ///< --resume: continue the interrupted run in --out
   std::optional<Symmetry> symmetry; ///< --symmetry; unset: none asked for
   std::array<double, 3> reference_point{0.0, 0.0, 0.0};  ///< --ref X,Y,Z [m]
 };

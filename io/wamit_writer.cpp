@@ -34,9 +34,9 @@ std::string format(const char* pattern, Args... args) {
 /// -0 prints as "-0.000000E+00"; WAMIT files have "0.000000E+00".
 double clean(double value) { return value == 0 ? 0.0 : value; }
 
-std::ofstream open(const std::filesystem::path& file) {
+std::ofstream open(const std::filesystem::path& file, bool append = false) {
   errno = 0;
-  std::ofstream out(file, std::ios::out | std::ios::trunc);
+  std::ofstream out(file, std::ios::out | (append ? std::ios::app : std::ios::trunc));
   if (!out) {
     const int reason = errno;
     throw InputError("cannot create " + file.string() +
@@ -54,7 +54,7 @@ void flush(std::ofstream& out, const std::filesystem::path& file) {
 
 WamitWriter::WamitWriter(const std::filesystem::path& directory, const std::string& name,
                          const bem::Environment& environment, std::vector<double> heading_deg,
-                         double ulen)
+                         double ulen, bool append)
     : directory_(directory),
       name_(name),
       environment_(environment),
@@ -70,9 +70,9 @@ WamitWriter::WamitWriter(const std::filesystem::path& directory, const std::stri
     throw InputError("cannot create output directory " + directory_.string() +
                      (error ? ": " + error.message() : ": a file of that name exists"));
   }
-  added_mass_ = open(path("1"));
-  haskind_ = open(path("2"));
-  diffraction_ = open(path("3"));
+  added_mass_ = open(path("1"), append);
+  haskind_ = open(path("2"), append);
+  diffraction_ = open(path("3"), append);
 }
 
 std::filesystem::path WamitWriter::path(const std::string& extension) const {

@@ -36,12 +36,14 @@ namespace tethys::io {
 /// long run never loses finished work. Owns the open files; not copyable.
 class WamitWriter final {
  public:
-  /// Creates `directory` if needed and NAME.1, NAME.2, NAME.3 in it (truncated). `heading_deg`
+  /// Creates `directory` if needed and NAME.1, NAME.2, NAME.3 in it (truncated; with `append`,
+  /// opened for appending, as `tethys solve --resume` continues a run). `heading_deg`
   /// lists the headings [deg] in the order of FrequencyResult's excitation vectors; `ulen` [m] is
   /// WAMIT's length scale L (> 0). Throws tethys::InputError naming the path when a directory or
   /// file cannot be created, std::invalid_argument for non-positive rho, g or ulen.
   WamitWriter(const std::filesystem::path& directory, const std::string& name,
-              const bem::Environment& environment, std::vector<double> heading_deg, double ulen = 1.0);
+              const bem::Environment& environment, std::vector<double> heading_deg, double ulen = 1.0,
+              bool append = false);
 
   WamitWriter(const WamitWriter&) = delete;
   WamitWriter& operator=(const WamitWriter&) = delete;
