@@ -97,12 +97,18 @@ OranSystem oran_system(const std::vector<Tether>& tethers, const std::vector<Tet
                        const Vec3& ref, const Mat6& mass_matrix, const Mat6& added_mass, double rho, double g) {
   OranSystem s;
   s.platform_mass = mass_matrix(2, 2);
-  s.pitch_inertia = mass_matrix(4, 4);
   s.added_mass_heave = added_mass(2, 2);
   s.added_mass_surge = added_mass(0, 0);
-  s.added_inertia_pitch = added_mass(4, 4);
+  // Pitch about the centre of gravity (read back from the mass matrix: M35 = −m x_G, M34 = m y_G,
+  // M15 = m z_G about the reference point), where a TLP's pitch mode is centred more nearly than at
+  // a reference point far above the tendon porches; M and A move there by M_G = Tᵀ M T.
+  const double m = s.platform_mass;
+  const Vec3 cog_arm = m > 0 ? Vec3(-mass_matrix(2, 4) / m, mass_matrix(2, 3) / m, mass_matrix(0, 4) / m) : Vec3::Zero();
+  const Mat6 t = shift_matrix(cog_arm);
+  s.pitch_inertia = (t.transpose() * mass_matrix * t)(4, 4);
+  s.added_inertia_pitch = (t.transpose() * added_mass * t)(4, 4);
   if (tethers.empty()) return s;
-  const Vec3 origin = ref + pose.translation;
+  const Vec3 origin = ref + pose.translation + cog_arm;
   double ea_x2 = 0, length = 0;
   for (std::size_t i = 0; i < tethers.size(); ++i) {
     const Tether& t = tethers[i];

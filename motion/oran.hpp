@@ -5,6 +5,7 @@
 // the tether/platform weight ratio. docs/motion_theory.md §4.
 #pragma once
 
+#include "motion/rigid_body.hpp"
 #include "motion/tethers.hpp"
 
 #include <vector>
@@ -64,9 +65,10 @@ struct OranResult {
                                                 double heave_period, double added_mass_ratio, double g);
 
 /// Oran's system from a model at a tether state (tensions at the static offset): lengths and EA
-/// summed, moment arm from Σ EA x² = EA_total b² about the reference point (pitch about y), T0 =
-/// Σ (T_top − w L/2) with w = (m − ρ π D²/4) g the submerged weight per length; platform inertias
-/// from `mass_matrix` (M33 = Mp, M55 = Ip) and added mass from `added_mass` (A33, A11, A55).
+/// summed, T0 = Σ (T_top − w L/2) with w = (m − ρ π D²/4) g the submerged weight per length; Mp =
+/// M33 of `mass_matrix`, Mav = A33 and Mah = A11 of `added_mass` (both about the reference point).
+/// Pitch is taken about the centre of gravity (read from the mass matrix): Ip and Ia are M55 and A55
+/// moved there, and b² = Σ EA x²/Σ EA with x measured from it.
 [[nodiscard]] OranSystem oran_system(const std::vector<Tether>& tethers, const std::vector<TetherState>& states,
                                      const Pose& pose, const Vec3& ref, const Mat6& mass_matrix,
                                      const Mat6& added_mass, double rho, double g);

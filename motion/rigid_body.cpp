@@ -88,6 +88,13 @@ Mat6 point_force_stiffness(const Vec3& force, const Vec3& arm, const Mat3& sprin
   return k;
 }
 
+Mat6 shift_matrix(const Vec3& d) {
+  // u_O = ξ_t,P + ξ_θ × (O − P) = ξ_t,P + [d]× ξ_θ.
+  Mat6 t = Mat6::Identity();
+  t.topRightCorner<3, 3>() = skew(d);
+  return t;
+}
+
 Vec6 generalised_force(const Vec3& force, const Vec3& arm) {
   Vec6 q;
   q << force, arm.cross(force);

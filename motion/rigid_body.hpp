@@ -50,6 +50,10 @@ struct Pose {
 ///   K = [[S, −S[r]×], [[r]×S, −[f]×[r]× − [r]×S[r]×]]   (docs/motion_theory.md eq. 2.3).
 [[nodiscard]] Mat6 point_force_stiffness(const Vec3& force, const Vec3& arm, const Mat3& spring);
 
+/// The change of reference point for 6×6 matrices: with d = P − O, displacements about O are
+/// ξ_O = T ξ_P, T = [[I, [d]×], [0, I]], so a mass or added-mass matrix about P is Tᵀ M_O T.
+[[nodiscard]] Mat6 shift_matrix(const Vec3& d);
+
 /// Generalised force (f, r × f) of a force f at arm r.
 [[nodiscard]] Vec6 generalised_force(const Vec3& force, const Vec3& arm);
 

@@ -35,6 +35,12 @@ TEST(MotionRigidBody, MassMatrixAndGravityTermsAreWamits) {
   expected.bottomRightCorner<3, 3>() = m.inertia_about_cog + steiner;
   EXPECT_LT((mm - expected).norm(), 1e-12 * expected.norm());
 
+  // Moved to the CoG the mass matrix is block-diagonal: m I and I_G (shift_matrix).
+  const Mat6 t = shift_matrix(g);
+  const Mat6 at_cog = t.transpose() * mm * t;
+  EXPECT_LT((at_cog.topRightCorner<3, 3>().norm()), 1e-6 * mass);
+  EXPECT_LT(((at_cog.bottomRightCorner<3, 3>() - m.inertia_about_cog).norm()), 1e-12 * expected.norm());
+
   const double gr = 9.80665;
   const Mat6 c = gravity_stiffness(m, gr, ref);
   Mat6 wamit = Mat6::Zero();
