@@ -2,5 +2,5 @@
 add_library(tethys_cli STATIC cli_options.cpp)
 target_include_directories(tethys_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tethys_cli PUBLIC tethys_mesher)
-add_executable(tethys tethys.cpp)
+add_executable(tethys tethys.cpp command_mesh.cpp)
 target_link_libraries(tethys PRIVATE tethys_cli tethys_io tethys_bem tethys_mesher)

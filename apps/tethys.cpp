@@ -1,6 +1,7 @@
 // The `tethys` program (DESIGN.md, "The command line"): parses flags and calls the libraries.
 // Bad input: one line "tethys: ..." on standard error and exit status 2; other failures exit 1.
 #include "apps/cli_options.hpp"
+#include "apps/command_mesh.hpp"
 
 #include "bem/health_checks.hpp"
 #include "bem/solver.hpp"
@@ -309,7 +310,7 @@ int main(int argc, char** argv) {
     const cli::Invocation invocation = cli::parse(std::vector<std::string>(argv + 1, argv + argc));
     switch (invocation.command) {
       case cli::Command::help:
-        std::fputs(cli::usage(invocation.topic).c_str(), stdout);
+        std::fputs((invocation.topic == cli::Command::mesh ? cli::mesh_usage() : cli::usage(invocation.topic)).c_str(), stdout);
         return 0;
       case cli::Command::version:
         std::puts("tethys 0.1");
@@ -317,6 +318,7 @@ int main(int argc, char** argv) {
       case cli::Command::solve:
         return solve(invocation.solve);
       case cli::Command::mesh:
+        return cli::run_mesh_command(invocation.positional);
       case cli::Command::analyse:
       case cli::Command::demo:
         say("'" + cli::command_name(invocation.command) +

@@ -238,8 +238,8 @@ MemberSolid member_solid(const SpaceFrameModel& model, const Member& member, con
   solid.frame = member_frame(a, b, member.section.orientation_deg);
   solid.start = a + extent.t_start * solid.frame[0];
   solid.end = a + extent.t_end * solid.frame[0];
-  solid.section_start = section_polygon(member.section, extent.t_start / length, controls.circumferential, controls.target_length);
-  solid.section_end = section_polygon(member.section, extent.t_end / length, controls.circumferential, controls.target_length);
+  solid.section_start = section_polygon(member.section, std::clamp(extent.t_start / length, 0.0, 1.0), controls.circumferential, controls.target_length);
+  solid.section_end = section_polygon(member.section, std::clamp(extent.t_end / length, 0.0, 1.0), controls.circumferential, controls.target_length);
   return solid;
 }
 
@@ -259,7 +259,7 @@ MemberSurface panel_member(const SpaceFrameModel& model, const Member& member, c
   // rings[i][j]: vertex index of polygon vertex j at station i (a single vertex at an apex).
   std::vector<std::vector<int>> rings;
   for (const double t : stations) {
-    const std::vector<Vec2> polygon = section_polygon(member.section, t / length, controls.circumferential, controls.target_length);
+    const std::vector<Vec2> polygon = section_polygon(member.section, std::clamp(t / length, 0.0, 1.0), controls.circumferential, controls.target_length);
     const Vec3 origin = a + t * e1;
     std::vector<int> ring;
     const bool apex = polygon_area(polygon) <= 0;
@@ -277,7 +277,7 @@ MemberSurface panel_member(const SpaceFrameModel& model, const Member& member, c
     }
     rings.push_back(ring);
   }
-  auto add = [&](std::array<int, 4> f, FaceRole role) {
+  auto add = [&](std::array<int, 4> f, FaceRole role, int end = -1) {
     // Collapse repeated vertices (quads next to an apex are triangles).
     std::vector<int> v;
     for (const int i : f) {
@@ -287,6 +287,7 @@ MemberSurface panel_member(const SpaceFrameModel& model, const Member& member, c
     if (v.size() < 3) return;
     surface.faces.push_back({v[0], v[1], v[2], v.size() == 4 ? v[3] : -1});
     surface.role.push_back(role);
+    surface.end.push_back(end);
   };
   const std::size_t n = rings.front().size();
   for (std::size_t i = 0; i + 1 < rings.size(); ++i) {
@@ -300,7 +301,7 @@ MemberSurface panel_member(const SpaceFrameModel& model, const Member& member, c
     const std::vector<int>& outer = end == 0 ? rings.front() : rings.back();
     if (outer.front() == outer.back() && n > 1 && outer[0] == outer[1]) continue;  // apex: no cap
     const double t = end == 0 ? stations.front() : stations.back();
-    const std::vector<Vec2> polygon = section_polygon(member.section, t / length, controls.circumferential, controls.target_length);
+    const std::vector<Vec2> polygon = section_polygon(member.section, std::clamp(t / length, 0.0, 1.0), controls.circumferential, controls.target_length);
     double r_max = 0, perimeter = 0;
     for (std::size_t j = 0; j < n; ++j) {
       r_max = std::max(r_max, polygon[j].norm());
@@ -325,9 +326,9 @@ MemberSurface panel_member(const SpaceFrameModel& model, const Member& member, c
       for (std::size_t j = 0; j < n; ++j) {
         const std::size_t k = (j + 1) % n;
         if (end == 1) {
-          add({previous[j], previous[k], ring[k], ring[j]}, extent.end_role[1]);
+          add({previous[j], previous[k], ring[k], ring[j]}, extent.end_role[1], 1);
         } else {
-          add({previous[j], ring[j], ring[k], previous[k]}, extent.end_role[0]);
+          add({previous[j], ring[j], ring[k], previous[k]}, extent.end_role[0], 0);
         }
       }
       previous = ring;

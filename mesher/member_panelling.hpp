@@ -58,6 +58,7 @@ struct MemberSurface {
   std::vector<Vec3> vertices;
   std::vector<std::array<int, 4>> faces;
   std::vector<FaceRole> role;
+  std::vector<int> end;  ///< for a cap face the end it closes (0 = a, 1 = b); -1 for a side face
 };
 
 /// How far a member's solid runs and how it ends, as decided by the space-frame mesher.

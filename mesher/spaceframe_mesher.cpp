@@ -87,7 +87,10 @@ MemberExtent decide_extent(const SpaceFrameModel& model, const Member& member, c
     for (const MemberSolid& other : others) {
       if (other.member_id == member.id) continue;
       const double other_size = std::max(other.length(), 1e-9);
-      if (!other.contains(tip, 1e-6 * (1 + size))) continue;
+      // A load-free end on or in the other member, or a joint strictly inside it; members that
+      // merely meet end to end at a joint (stacked cones, a column on a footing) stay as they are.
+      const bool has_offset = member.end_offset[end] > 0;
+      if (!other.contains(tip, has_offset ? 1e-6 * (1 + size) : -1e-6 * (1 + size))) continue;
       // March into the other member until every vertex of the end section is inside it.
       const int steps = 64;
       const double reach = 2 * size + other_size;
@@ -348,33 +351,105 @@ SpaceFrameMesh mesh_space_frame(const SpaceFrameModel& model) {
     result.solids.push_back(member_solid(full, m, extents[m.id]));
   }
 
-  // Panel the members of the given (half, quarter or whole) model and triangulate for the booleans.
-  std::vector<SourceFace> sources;
-  std::vector<TaggedSurface> surfaces;
+  // Panel the members of the given (half, quarter or whole) model.
+  std::vector<const Member*> panelled;
+  std::vector<MemberSurface> member_surfaces;
   for (const Member& m : model.members) {
     if (m.kind != MemberKind::panelled) continue;
-    const MemberSurface s = panel_member(full, m, extents.at(m.id));
-    TaggedSurface t;
-    t.vertices = s.vertices;
+    panelled.push_back(&m);
+    member_surfaces.push_back(panel_member(full, m, extents.at(m.id)));
+  }
+  // Members that meet end to end at a joint with the same section there (stacked cones, a column
+  // in two members) are glued into one solid without the two caps between them: coplanar
+  // coincident caps are slow for the exact booleans, and nothing of them survives anyway.
+  std::vector<std::size_t> group(panelled.size());
+  for (std::size_t k = 0; k < group.size(); ++k) group[k] = k;
+  auto root = [&](std::size_t k) {
+    while (group[k] != k) k = group[k] = group[group[k]];
+    return k;
+  };
+  std::vector<std::array<bool, 2>> glued(panelled.size(), {false, false});
+  auto end_ring = [&](const Member& m, int end, std::vector<Vec3>& ring) {
+    const MemberExtent& e = extents.at(m.id);
+    const double length = (joint_position(full, m.joint_b) - joint_position(full, m.joint_a)).norm();
+    if (end == 0 ? e.t_start != 0.0 : std::abs(e.t_end - length) > 1e-12 * length) return false;
+    const MemberSolid solid = member_solid(full, m, e);
+    const Vec3& origin = end == 0 ? solid.start : solid.end;
+    for (const Vec2& q : end == 0 ? solid.section_start : solid.section_end) {
+      ring.push_back(origin + q.x() * solid.frame[1] + q.y() * solid.frame[2]);
+    }
+    return true;
+  };
+  for (std::size_t i = 0; i < panelled.size(); ++i) {
+    for (std::size_t j = i + 1; j < panelled.size(); ++j) {
+      const Member &m = *panelled[i], &n = *panelled[j];
+      for (int em = 0; em < 2; ++em) {
+        for (int en = 0; en < 2; ++en) {
+          if ((em == 0 ? m.joint_a : m.joint_b) != (en == 0 ? n.joint_a : n.joint_b) || glued[i][em] || glued[j][en]) continue;
+          std::vector<Vec3> rm, rn;
+          if (!end_ring(m, em, rm) || !end_ring(n, en, rn) || rm.size() != rn.size()) continue;
+          bool same = true;
+          for (const Vec3& p : rm) {
+            double nearest = std::numeric_limits<double>::infinity();
+            for (const Vec3& q : rn) nearest = std::min(nearest, (p - q).norm());
+            same = same && nearest <= 1e-9 * (1 + p.norm());
+          }
+          if (!same) continue;
+          glued[i][em] = glued[j][en] = true;
+          group[root(i)] = root(j);
+        }
+      }
+    }
+  }
+  // Triangulate each solid (a glued group or a lone member) for the booleans, welding the shared
+  // rings of a group by position.
+  std::vector<SourceFace> sources;
+  std::vector<TaggedSurface> surfaces;
+  std::map<std::size_t, std::size_t> surface_of_group;
+  std::vector<std::map<std::array<long long, 3>, int>> welds;
+  double model_size = 1;
+  for (const MemberSurface& s : member_surfaces) {
+    for (const Vec3& p : s.vertices) model_size = std::max(model_size, p.cwiseAbs().maxCoeff());
+  }
+  const double cell = 1e-10 * model_size;  // one weld grid for all members
+  for (std::size_t i = 0; i < panelled.size(); ++i) {
+    const Member& m = *panelled[i];
+    const MemberSurface& s = member_surfaces[i];
+    const std::size_t g = root(i);
+    if (!surface_of_group.count(g)) {
+      surface_of_group[g] = surfaces.size();
+      surfaces.emplace_back();
+      welds.emplace_back();
+    }
+    TaggedSurface& t = surfaces[surface_of_group[g]];
+    auto& weld = welds[surface_of_group[g]];
+    std::vector<int> index(s.vertices.size());
+    for (std::size_t v = 0; v < s.vertices.size(); ++v) {
+      const Vec3& p = s.vertices[v];
+      const std::array<long long, 3> key{std::llround(p.x() / cell), std::llround(p.y() / cell), std::llround(p.z() / cell)};
+      const auto [it, inserted] = weld.insert({key, static_cast<int>(t.vertices.size())});
+      if (inserted) t.vertices.push_back(p);
+      index[v] = it->second;
+    }
     for (std::size_t f = 0; f < s.faces.size(); ++f) {
+      if (s.end[f] >= 0 && glued[i][s.end[f]]) continue;
       SourceFace source;
       source.member_id = m.id;
       source.role = s.role[f];
       source.vertex_count = s.faces[f][3] < 0 ? 3 : 4;
-      for (int k = 0; k < source.vertex_count; ++k) source.vertices[k] = s.vertices[s.faces[f][k]];
+      for (int k = 0; k < source.vertex_count; ++k) source.vertices[k] = t.vertices[index[s.faces[f][k]]];
       const int tag = static_cast<int>(2 * sources.size());
       const auto& v = source.vertices;
-      t.triangles.push_back({s.faces[f][0], s.faces[f][1], s.faces[f][2]});
+      t.triangles.push_back({index[s.faces[f][0]], index[s.faces[f][1]], index[s.faces[f][2]]});
       t.tags.push_back(tag);
       source.half_area[0] = triangle_area(v[0], v[1], v[2]);
       if (source.vertex_count == 4) {
-        t.triangles.push_back({s.faces[f][0], s.faces[f][2], s.faces[f][3]});
+        t.triangles.push_back({index[s.faces[f][0]], index[s.faces[f][2]], index[s.faces[f][3]]});
         t.tags.push_back(tag + 1);
         source.half_area[1] = triangle_area(v[0], v[2], v[3]);
       }
       sources.push_back(source);
     }
-    surfaces.push_back(std::move(t));
   }
 
   const BooleanResult booleans = union_and_clip(surfaces, {model.symmetric_x, model.symmetric_y});

@@ -51,5 +51,7 @@ mass:
   centre_of_gravity: [0.0, 0.0, 3.0]
   radii_of_gyration: [38.76, 38.76, 42.42]
 solve:
-  omega: {from: 0.2, to: 2.0, step: 0.1}   # rad/s: periods 3.1 to 31 s, the range of the ISSC plots
+  # rad/s: periods 3.9 to 31 s. The shortest wave (24 m) spans 6 of the largest panels (3.9 m);
+  # for the heave/pitch resonances (2.5-3.5 s) refine to target_length 1.5 m or so.
+  omega: {from: 0.2, to: 1.6, step: 0.1}
   headings_deg: [0.0, 22.5, 45.0]

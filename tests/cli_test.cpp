@@ -249,7 +249,7 @@ TEST(CliRun, BadArgumentsGiveOneLineAndStatus2) {
 }
 
 TEST(CliRun, LaterCommandsAreNotAvailableYet) {
-  for (const char* command : {"mesh model.yaml --out d", "analyse model.yaml --out d", "demo"}) {
+  for (const char* command : {"analyse model.yaml --out d", "demo"}) {  // mesh: mesher_outputs_test.cpp
     const std::string word = std::string(command).substr(0, std::string(command).find(' '));
     expect_one_line_error(command, "'" + word + "' is not available yet (it comes with the mesher/motion issues)");
   }
