@@ -132,8 +132,7 @@ TEST(MotionDrag, FreeCylinderIterationConvergesToItsOwnBorgmanDamping) {
     expected += s.drag_factor * std::sqrt(8 / pi) * std::sqrt(var);
   }
   const double b = h.viscous_damping[0](0, 0);
-  std::printf("free surge: B11 %.6e (Borgman from final RAOs %.6e), %d iterations; fixed-body start %.6e\n", b,
-              expected, h.iterations, 0.0);
+  std::printf("free surge: B11 %.6e (Borgman from final RAOs %.6e), %d iterations\n", b, expected, h.iterations);
   EXPECT_NEAR(b, expected, 1e-7 * expected);
   EXPECT_GT(h.iterations, 3);
   EXPECT_LT(h.iterations, 100);
