@@ -13,6 +13,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -43,6 +45,7 @@ struct TextFile {
 void require_regular_file(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path + ": no such file");
+  if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, not a mesh file");
   if (!fs::is_regular_file(path, ec)) throw InputError(path + ": not a regular file");
 }
 
@@ -86,6 +89,8 @@ std::optional<double> parse_double(std::string token) {
   double value = 0;
   const char* end = token.data() + token.size();
   const auto [ptr, ec] = std::from_chars(token.data(), end, value);
+  // Out of range (1e999, 1e-999): strtod's +-inf or 0, so the caller says "non-finite", not "not a number".
+  if (ec == std::errc::result_out_of_range && ptr == end) return std::strtod(token.c_str(), nullptr);
   if (ec != std::errc() || ptr != end || token.empty()) return std::nullopt;
   return value;
 }
@@ -99,7 +104,13 @@ std::optional<long long> parse_integer(const std::string& token) {
   return value;
 }
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
+// A file's text in a message: non-printable bytes (binary garbage) as '?', at most 40 characters,
+// so the message stays one readable line.
+std::string quoted(const std::string& s) {
+  std::string shown;
+  for (const char c : s.substr(0, 40)) shown += std::isprint(static_cast<unsigned char>(c)) ? c : '?';
+  return "'" + shown + (s.size() > 40 ? "...'" : "'");
+}
 
 // First `count` tokens of line `line` (1-based) as doubles, or an InputError saying what was expected.
 std::vector<double> header_numbers(const TextFile& file, int line, std::size_t count, const std::string& what) {
@@ -123,16 +134,24 @@ std::vector<double> header_numbers(const TextFile& file, int line, std::size_t c
 
 bool parse_flag(const TextFile& file, int line, double value, const char* name) {
   if (value != 0.0 && value != 1.0) {
-    throw InputError(file.at(line) + name + " must be 0 or 1, got " + std::to_string(value));
+    char shown[32];
+    std::snprintf(shown, sizeof shown, "%g", value);
+    throw InputError(file.at(line) + name + " must be 0 or 1, got " + shown);
   }
   return value == 1.0;
 }
+
+constexpr double max_coordinate = 1e9;  // [m]
 
 // make_panel with its std::invalid_argument turned into a located InputError.
 Panel located_panel(const std::vector<Vec3>& vertices, const std::string& where, long long panel_number) {
   for (const Vec3& v : vertices) {
     if (!v.allFinite()) {
       throw InputError(where + "panel " + std::to_string(panel_number) + " has a non-finite (NaN or infinite) coordinate");
+    }
+    // Beyond this, products in the panel geometry overflow to inf (no body is 1e6 km across).
+    if (v.cwiseAbs().maxCoeff() > max_coordinate) {
+      throw InputError(where + "panel " + std::to_string(panel_number) + " has a coordinate beyond 1e9 m");
     }
   }
   try {
@@ -220,7 +239,9 @@ MeshFile read_gdf(const std::string& path) {
 
   // After line 4 the vertices are a stream of numbers in any line layout (Fortran list-directed).
   std::vector<Token> tokens;
-  for (std::size_t i = 4; i < file.lines.size() && tokens.size() < static_cast<std::size_t>(12 * *npan); ++i) {
+  // (Saturated, so a huge NPAN cannot overflow; the panel loop below stops at the end of the file.)
+  const std::size_t wanted = *npan > static_cast<long long>(SIZE_MAX / 12) ? SIZE_MAX : 12 * static_cast<std::size_t>(*npan);
+  for (std::size_t i = 4; i < file.lines.size() && tokens.size() < wanted; ++i) {
     for (std::string& t : split(file.lines[i])) tokens.push_back({std::move(t), static_cast<int>(i + 1)});
   }
   result.mesh.name = stem(path);
@@ -363,6 +384,10 @@ MeshFile read_triangle_mesh(const std::string& path) {
       }
       std::vector<Vec3> vertices;
       for (unsigned k = 0; k < face.mNumIndices; ++k) {
+        if (face.mIndices[k] >= mesh->mNumVertices) {
+          throw InputError(path + ": face " + std::to_string(face_number) + " refers to vertex " +
+                           std::to_string(face.mIndices[k] + 1) + " of " + std::to_string(mesh->mNumVertices));
+        }
         const aiVector3D& a = mesh->mVertices[face.mIndices[k]];
         vertices.push_back(welder.weld(Vec3(a.x, a.y, a.z)));
       }
@@ -378,6 +403,7 @@ MeshFile read_triangle_mesh(const std::string& path) {
 }
 
 MeshFile read_mesh(const std::string& path) {
+  if (std::error_code ec; fs::is_directory(path, ec)) throw InputError(path + ": is a directory, not a mesh file");
   std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   if (ext == ".gdf") return read_gdf(path);

@@ -1,0 +1,280 @@
+// Bad input through the real program (issue 10): malformed or physically wrong meshes and flags.
+// Every case must end with a non-zero exit status (not a signal, within a time limit), exactly one
+// line on standard error naming the file, line, panel or flag at fault, and no result files that
+// look complete (no NAME.1, or a run record marked incomplete).
+//
+// Adding a case: append a BadCase to bad_inputs() below: the files it needs (written into the
+// case's own directory), the arguments ("{dir}" stands for that directory), and the substrings the
+// line must contain. Model-file (YAML) cases go the same way once `tethys solve MODEL.yaml` exists.
+#include "run_binary.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace tethys {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// One bad input. `warning_only`: a suspicious but solvable input: exit 0, and a warning line
+/// containing `expected`.
+struct BadCase {
+  std::string name;
+  std::vector<std::pair<std::string, std::string>> files;  ///< file name, content
+  std::vector<std::string> args;                           ///< "{dir}" = the case's directory
+  std::vector<std::string> expected;                       ///< substrings of the error line
+  bool warning_only{false};
+};
+
+// A 2 m x 2 m box of draft 1 m, open at z = 0 (5 panels, normals out of the body).
+const char* box_panels =
+    "-1 -1 -1  -1 1 -1  1 1 -1  1 -1 -1\n"
+    "1 -1 -1  1 1 -1  1 1 0  1 -1 0\n"
+    "-1 -1 -1  -1 -1 0  -1 1 0  -1 1 -1\n"
+    "-1 1 -1  -1 1 0  1 1 0  1 1 -1\n"
+    "-1 -1 -1  1 -1 -1  1 -1 0  -1 -1 0\n";
+
+std::string gdf(const std::string& npan, const std::string& panels, const std::string& scales = "1.0 9.80665",
+                const std::string& flags = "0 0") {
+  return "box 2 x 2 x 1 m\n" + scales + "\n" + flags + "\n" + npan + "\n" + panels;
+}
+
+const std::string good_box = gdf("5", box_panels);
+
+// The same box in NEMOH's format: 8 nodes, 5 panels.
+std::string nemoh(const std::string& panels) {
+  return "2 0\n"
+         "1 -1 -1 -1\n2 1 -1 -1\n3 1 1 -1\n4 -1 1 -1\n5 -1 -1 0\n6 1 -1 0\n7 1 1 0\n8 -1 1 0\n"
+         "0 0. 0. 0.\n" +
+         panels + "0 0 0 0\n";
+}
+const char* nemoh_panels = "1 4 3 2\n2 3 7 6\n1 5 8 4\n4 8 7 3\n1 2 6 5\n";
+
+// The box as 10 STL triangles (each quad split along a diagonal), then `extra`.
+std::string stl(const std::string& extra) {
+  const double q[5][4][3] = {{{-1, -1, -1}, {-1, 1, -1}, {1, 1, -1}, {1, -1, -1}},
+                             {{1, -1, -1}, {1, 1, -1}, {1, 1, 0}, {1, -1, 0}},
+                             {{-1, -1, -1}, {-1, -1, 0}, {-1, 1, 0}, {-1, 1, -1}},
+                             {{-1, 1, -1}, {-1, 1, 0}, {1, 1, 0}, {1, 1, -1}},
+                             {{-1, -1, -1}, {1, -1, -1}, {1, -1, 0}, {-1, -1, 0}}};
+  std::string text = "solid box\n";
+  auto facet = [&text](const double* a, const double* b, const double* c) {
+    text += " facet normal 0 0 0\n  outer loop\n";
+    for (const double* v : {a, b, c}) {
+      char line[96];
+      std::snprintf(line, sizeof line, "   vertex %g %g %g\n", v[0], v[1], v[2]);
+      text += line;
+    }
+    text += "  endloop\n endfacet\n";
+  };
+  for (const auto& p : q) {
+    facet(p[0], p[1], p[2]);
+    facet(p[0], p[2], p[3]);
+  }
+  return text + extra + "endsolid box\n";
+}
+
+/// `tethys solve --mesh {dir}/MESH --out {dir}/out --omega 1` plus `extra`.
+std::vector<std::string> solve(const std::string& mesh, std::vector<std::string> extra = {}) {
+  std::vector<std::string> args{"solve", "--mesh", "{dir}/" + mesh, "--out", "{dir}/out", "--omega", "1"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
+}
+
+std::string reversed_panels(const std::string& panels) {
+  // Each line "a b c  d e f  g h i  j k l" -> vertices in the opposite order.
+  std::string out;
+  std::istringstream lines(panels);
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream in(line);
+    std::vector<std::string> v;
+    for (std::string t; in >> t;) v.push_back(t);
+    for (int k = 3; k >= 0; --k) out += v[3 * k] + " " + v[3 * k + 1] + " " + v[3 * k + 2] + "  ";
+    out += "\n";
+  }
+  return out;
+}
+
+std::string shifted_in_y(const std::string& panels, double dy) {
+  std::string out;
+  std::istringstream lines(panels);
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream in(line);
+    double x, y, z;
+    for (int k = 0; k < 4 && (in >> x >> y >> z); ++k) {
+      char vertex[96];
+      std::snprintf(vertex, sizeof vertex, "%g %g %g  ", x, y + dy, z);
+      out += vertex;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::vector<BadCase> bad_inputs() {
+  std::string garbage;
+  for (int k = 0; k < 400; ++k) garbage += static_cast<char>((k * 7919 + 13) % 256);  // bytes 0..255, NULs included
+  std::string truncated = good_box.substr(0, good_box.size() - 20);
+  std::string above = box_panels;
+  above.replace(above.find("1 1 0  1 -1 0"), 13, "1 1 0.5  1 -1 0.5");  // panel 2 sticks out of the water
+  std::string with_nan = box_panels;
+  with_nan.replace(with_nan.find("1 1 -1  1 -1 -1"), 15, "1 1 -1  nan -1 -1");
+  std::string with_text = box_panels;
+  with_text.replace(with_text.find("-1 1 0  1 1 0"), 13, "-1 one 0  1 1 0");
+  std::string with_inf = box_panels;
+  with_inf.replace(with_inf.find("1 -1 0\n"), 6, "1 -1 inf");
+  const std::string degenerate = "0 0 -1  0 0 -1  0 0 -1  0 0 -1\n";
+  const std::string collinear = "0 0 -1  0.5 0 -1  1 0 -1  1 0 -1\n";
+  std::string open_box = box_panels;
+  open_box.erase(0, open_box.find('\n') + 1);  // no bottom
+
+  return {
+      // ----- GDF files -----
+      {"gdf_empty", {{"m.gdf", ""}}, solve("m.gdf"), {"m.gdf:2:", "ULEN GRAV", "end of the file"}},
+      {"gdf_binary_garbage", {{"m.gdf", garbage}}, solve("m.gdf"), {"m.gdf:"}},
+      {"gdf_truncated", {{"m.gdf", truncated}}, solve("m.gdf"), {"m.gdf:", "panel 5", "file ends"}},
+      {"gdf_npan_too_large", {{"m.gdf", gdf("7", box_panels)}}, solve("m.gdf"), {"m.gdf:", "panel 6", "NPAN = 7"}},
+      {"gdf_npan_text", {{"m.gdf", gdf("five", box_panels)}}, solve("m.gdf"), {"m.gdf:4:", "NPAN"}},
+      {"gdf_npan_zero", {{"m.gdf", gdf("0", box_panels)}}, solve("m.gdf"), {"m.gdf:4:", "NPAN must be a positive"}},
+      {"gdf_npan_negative", {{"m.gdf", gdf("-5", box_panels)}}, solve("m.gdf"), {"m.gdf:4:", "NPAN"}},
+      {"gdf_npan_overflow", {{"m.gdf", gdf("9000000000000000000", box_panels)}}, solve("m.gdf"), {"m.gdf:", "NPAN"}},
+      {"gdf_nan_coordinate", {{"m.gdf", gdf("5", with_nan)}}, solve("m.gdf"), {"m.gdf:5:", "panel 1", "non-finite"}},
+      {"gdf_inf_coordinate", {{"m.gdf", gdf("5", with_inf)}}, solve("m.gdf"), {"m.gdf:6:", "panel 2", "non-finite"}},
+      {"gdf_text_for_number", {{"m.gdf", gdf("5", with_text)}}, solve("m.gdf"), {"m.gdf:8:", "panel 4", "'one'"}},
+      {"gdf_number_out_of_range", {{"m.gdf", gdf("1", "1e999 0 -1  0 1 -1  -1 0 -1  0 0 -1\n")}}, solve("m.gdf"),
+       {"m.gdf:5:", "panel 1", "'1e999'"}},
+      {"gdf_huge_coordinate", {{"m.gdf", gdf("1", "1e300 0 -1  0 1e300 -1  -1e300 0 -1  0 0 -1\n")}}, solve("m.gdf"),
+       {"m.gdf:5:", "panel 1", "1e9 m"}},
+      {"gdf_ulen_negative", {{"m.gdf", gdf("5", box_panels, "-1 9.80665")}}, solve("m.gdf"), {"m.gdf:2:", "ULEN"}},
+      {"gdf_grav_text", {{"m.gdf", gdf("5", box_panels, "1 gravity")}}, solve("m.gdf"), {"m.gdf:2:", "'gravity'"}},
+      {"gdf_isx_not_a_flag", {{"m.gdf", gdf("5", box_panels, "1 9.8", "2 0")}}, solve("m.gdf"), {"m.gdf:3:", "ISX"}},
+      {"gdf_degenerate_panel", {{"m.gdf", gdf("6", box_panels + degenerate)}}, solve("m.gdf"), {"m.gdf:", "panel 6"}},
+      {"gdf_zero_area_panel", {{"m.gdf", gdf("6", box_panels + collinear)}}, solve("m.gdf"), {"panel 6", "zero area"}},
+      {"gdf_inverted_normals", {{"m.gdf", gdf("5", reversed_panels(box_panels))}}, solve("m.gdf"),
+       {"'m'", "reversed"}},
+      {"gdf_panel_above_water", {{"m.gdf", gdf("5", above)}}, solve("m.gdf"), {"'m'", "panel 2", "above the free surface"}},
+      {"depth_less_than_draft", {{"m.gdf", good_box}}, solve("m.gdf", {"--depth", "0.5"}), {"'m'", "sea bed"}},
+      {"gdf_open_mesh", {{"m.gdf", gdf("4", open_box)}}, solve("m.gdf"), {"'m'", "open"}, true},
+      // ----- NEMOH and STL -----
+      {"nemoh_missing_node", {{"m.dat", nemoh("1 4 3 2\n2 3 9 6\n1 5 8 4\n4 8 7 3\n1 2 6 5\n")}}, solve("m.dat"),
+       {"m.dat:12:", "panel 2", "node 9"}},
+      {"nemoh_no_node_terminator", {{"m.dat", "2 0\n1 0 0 -1\n2 1 0 -1\n"}}, solve("m.dat"), {"m.dat:", "0 0 0 0"}},
+      {"nemoh_bad_header", {{"m.dat", "two zero\n" + nemoh(nemoh_panels).substr(4)}}, solve("m.dat"), {"m.dat:1:"}},
+      {"nemoh_text_node_id", {{"m.dat", nemoh("1 4 3 two\n" + std::string(nemoh_panels).substr(8))}}, solve("m.dat"),
+       {"m.dat:11:", "panel 1", "'two'"}},
+      {"stl_zero_area_triangle", {{"m.stl", stl(" facet normal 0 0 1\n  outer loop\n   vertex 0 0 -1\n   vertex 0.5 0 -1\n"
+                                                "   vertex 1 0 -1\n  endloop\n endfacet\n")}},
+       solve("m.stl"), {"panel 11", "zero area"}},
+      {"stl_binary_bad_facet_count", {{"m.stl", std::string(80, 'x') + std::string("\xff\xff\xff\x0f", 4) + std::string(100, '\0')}},
+       solve("m.stl"), {"m.stl", "cannot read"}},
+      {"obj_vertex_index_out_of_range", {{"m.obj", "v 0 0 -1\nv 1 0 -1\nv 0 1 -1\nf 1 2 9\n"}}, solve("m.obj"), {"m.obj"}},
+      {"stl_garbage", {{"m.stl", "solid x\n this is not an stl file\n"}}, solve("m.stl"), {"m.stl"}},
+      {"mesh_missing", {}, solve("nothing.gdf"), {"nothing.gdf", "no such file"}},
+      {"mesh_is_a_directory", {{"meshdir.gdf/keep", ""}}, solve("meshdir.gdf"), {"meshdir.gdf", "directory"}},
+      {"mesh_directory_without_extension", {{"meshdir/keep", ""}}, solve("meshdir"), {"meshdir", "directory"}},
+      {"mesh_unknown_format", {{"m.xyz", "1 2 3\n"}}, solve("m.xyz"), {"m.xyz", "unknown mesh format"}},
+      // ----- flags -----
+      {"omega_zero", {{"m.gdf", good_box}}, {"solve", "--mesh", "{dir}/m.gdf", "--out", "{dir}/out", "--omega", "0"},
+       {"--omega", "> 0"}},
+      {"omega_negative", {{"m.gdf", good_box}}, {"solve", "--mesh", "{dir}/m.gdf", "--out", "{dir}/out", "--omega", "-1,1"},
+       {"--omega", "> 0"}},
+      {"omega_garbage_in_list", {{"m.gdf", good_box}},
+       {"solve", "--mesh", "{dir}/m.gdf", "--out", "{dir}/out", "--omega", "0.5,1,abc"}, {"--omega", "'abc'"}},
+      {"omega_nan", {{"m.gdf", good_box}}, {"solve", "--mesh", "{dir}/m.gdf", "--out", "{dir}/out", "--omega", "nan"},
+       {"--omega", "'nan'"}},
+      {"omega_from_above_to", {{"m.gdf", good_box}},
+       {"solve", "--mesh", "{dir}/m.gdf", "--out", "{dir}/out", "--omega", "2:1:0.1"}, {"--omega", "FROM <= TO"}},
+      {"omega_range_missing_step", {{"m.gdf", good_box}},
+       {"solve", "--mesh", "{dir}/m.gdf", "--out", "{dir}/out", "--omega", "0.1:2"}, {"--omega", "FROM:TO:STEP"}},
+      {"heading_not_a_number", {{"m.gdf", good_box}}, solve("m.gdf", {"--heading", "north"}), {"--heading", "'north'"}},
+      {"heading_nan", {{"m.gdf", good_box}}, solve("m.gdf", {"--heading", "0,nan"}), {"--heading", "'nan'"}},
+      {"unknown_flag", {{"m.gdf", good_box}}, solve("m.gdf", {"--frequency", "1"}), {"unknown option '--frequency'"}},
+      {"flag_typo", {{"m.gdf", good_box}}, solve("m.gdf", {"--headings", "0"}), {"'--headings'", "did you mean '--heading'"}},
+      {"threads_negative", {{"m.gdf", good_box}}, solve("m.gdf", {"--threads", "-1"}), {"--threads", "'-1'"}},
+      {"threads_text", {{"m.gdf", good_box}}, solve("m.gdf", {"--threads", "abc"}), {"--threads", "'abc'"}},
+      {"threads_huge", {{"m.gdf", good_box}}, solve("m.gdf", {"--threads", "99999999999"}), {"--threads"}},
+      {"depth_zero", {{"m.gdf", good_box}}, solve("m.gdf", {"--depth", "0"}), {"--depth", "> 0"}},
+      {"rho_text", {{"m.gdf", good_box}}, solve("m.gdf", {"--rho", "water"}), {"--rho", "'water'"}},
+      {"g_negative", {{"m.gdf", good_box}}, solve("m.gdf", {"--g", "-9.81"}), {"--g", "> 0"}},
+      {"ref_two_numbers", {{"m.gdf", good_box}}, solve("m.gdf", {"--ref", "0,0"}), {"--ref", "3 numbers"}},
+      {"symmetry_the_mesh_lacks", {{"m.gdf", gdf("5", shifted_in_y(box_panels, 0.5))}},
+       solve("m.gdf", {"--symmetry", "y"}), {"symmetr"}},
+      {"flag_given_twice", {{"m.gdf", good_box}}, solve("m.gdf", {"--omega", "2"}), {"--omega given twice"}},
+      {"out_under_a_file", {{"m.gdf", good_box}, {"afile", "x"}},
+       {"solve", "--mesh", "{dir}/m.gdf", "--out", "{dir}/afile/out", "--omega", "1"}, {"afile/out"}},
+      {"out_is_a_file", {{"m.gdf", good_box}, {"afile", "x"}},
+       {"solve", "--mesh", "{dir}/m.gdf", "--out", "{dir}/afile", "--omega", "1"}, {"afile", "output directory"}},
+      {"out_unwritable", {{"m.gdf", good_box}}, {"solve", "--mesh", "{dir}/m.gdf", "--out", "/proc/tethys_out", "--omega", "1"},
+       {"/proc/tethys_out"}},
+      {"stop_after_malformed", {{"m.gdf", good_box}}, solve("m.gdf"), {"TETHYS_STOP_AFTER"}},
+  };
+}
+
+std::string replaced(std::string text, const std::string& dir) {
+  for (std::size_t at; (at = text.find("{dir}")) != std::string::npos;) text.replace(at, 5, dir);
+  return text;
+}
+
+// gtest prints a parameter on failure; the name is what identifies a case.
+void PrintTo(const BadCase& input, std::ostream* out) { *out << input.name; }
+
+class BadInput : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadInput, OneClearLineNonZeroExitNoCompleteResults) {
+  const BadCase& input = GetParam();
+  const fs::path dir = fs::temp_directory_path() / ("tethys_bad_input_" + std::to_string(getpid()) + "_" + input.name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const auto& [name, content] : input.files) {
+    fs::create_directories((dir / name).parent_path());
+    std::ofstream(dir / name, std::ios::binary) << content;
+  }
+  std::vector<std::string> args;
+  for (const std::string& a : input.args) args.push_back(replaced(a, dir.string()));
+  std::vector<std::string> environment;
+  if (input.name == "stop_after_malformed") environment.push_back("TETHYS_STOP_AFTER=two");
+
+  const testing::BinaryRun run = testing::run_binary(args, environment, 30);
+  ASSERT_TRUE(run.exited()) << input.name << ": " << run.how() << "\n" << run.error;
+  const std::vector<std::string> lines = run.lines();
+  std::printf("%s: %s", input.name.c_str(), run.error.c_str());  // the messages, for review
+  if (input.warning_only) {
+    EXPECT_EQ(run.exit_status, 0) << input.name << "\n" << run.error;
+    ASSERT_FALSE(lines.empty());
+    EXPECT_NE(lines.front().find("tethys: warning: "), std::string::npos) << run.error;
+    for (const std::string& e : input.expected) EXPECT_NE(lines.front().find(e), std::string::npos) << e << " in " << run.error;
+  } else {
+    EXPECT_EQ(run.exit_status, 2) << input.name << "\n" << run.error;
+    ASSERT_EQ(lines.size(), 1u) << input.name << ": exactly one line, got\n" << run.error;
+    EXPECT_EQ(lines.front().rfind("tethys: ", 0), 0u) << lines.front();
+    EXPECT_LT(lines.front().size(), 300u) << "one readable line: " << lines.front();
+    for (const unsigned char c : lines.front()) EXPECT_TRUE(c >= 0x20 && c < 0x7f) << "non-printable byte in " << lines.front();
+    for (const std::string& e : input.expected) {
+      EXPECT_NE(lines.front().find(replaced(e, dir.string())), std::string::npos) << "'" << e << "' in " << lines.front();
+    }
+    // Nothing that looks like a finished result.
+    for (const fs::path& out : {dir / "out", dir / "afile" / "out"}) {
+      const fs::path record = out / "m.run.json";
+      if (!fs::exists(out / "m.1")) continue;
+      EXPECT_NE(testing::file_bytes(record).find("\"status\": \"incomplete\""), std::string::npos)
+          << input.name << ": " << out << " has m.1 but no incomplete run record";
+    }
+  }
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, BadInput, ::testing::ValuesIn(bad_inputs()),
+                         [](const ::testing::TestParamInfo<BadCase>& info) { return info.param.name; });
+
+TEST(BadInputSuite, HasAtLeastFortyCases) { EXPECT_GE(bad_inputs().size(), 40u); }
+
+}  // namespace
+}  // namespace tethys
