@@ -205,10 +205,6 @@ int solve(const cli::SolveOptions& options) {
     solver_options.reference_point =
         Vec3(options.reference_point[0], options.reference_point[1], options.reference_point[2]);
     bem::BemSolver solver(mesh, environment, solver_options);
-    const int order = solver.symmetry_order();
-    say("mesh " + name + ": " + std::to_string(n) + " panels" +
-        (order > 1 ? ", " + std::to_string(order) + " symmetric systems of " + std::to_string(n / order) + " unknowns" : std::string()) +
-        ", " + bytes(static_cast<double>(bem::BemSolver::required_memory(n, order))) + " of matrices");
 
     // The run record first, marked incomplete until the end, so that a run killed at any point
     // leaves no files that look complete; --resume continues from the last complete frequency.
@@ -242,6 +238,12 @@ int solve(const cli::SolveOptions& options) {
     io::HealthReportWriter health(out, name, limits, !append);
     io::ResultCheckpoint checkpoint(out, name, !append);
 
+    // Only now that every input and the output directory are known good, so that bad input gives
+    // exactly one line on standard error.
+    const int order = solver.symmetry_order();
+    say("mesh " + name + ": " + std::to_string(n) + " panels" +
+        (order > 1 ? ", " + std::to_string(order) + " symmetric systems of " + std::to_string(n / order) + " unknowns" : std::string()) +
+        ", " + bytes(static_cast<double>(bem::BemSolver::required_memory(n, order))) + " of matrices");
     say("solving " + counted(options.omega.size(), "frequency", "frequencies") + " x " +
         counted(options.heading_deg.size(), "heading", "headings") + ", depth " +
         (environment.infinite_depth() ? std::string("inf") : general(environment.depth) + " m") +
