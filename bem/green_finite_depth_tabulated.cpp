@@ -64,6 +64,9 @@ class TabulatedFiniteDepthGreen final : public WaveGreenFunction {
     const double step = std::min(h, 1.0 / k0_) / 20.0;
     const double Rmax = std::max(e.max_horizontal_distance, step) + 3 * step;
     v0_ = -D;
+    R_limit_ = Rmax - step;
+    v_limit_ = -2 * D;
+    d_limit_ = D;
     // v = z + ζ in [−2D, 0]; d = z − ζ in [0, D] (B is even in d: three mirrored nodes below 0).
     // The stencils stay inside each grid (one-sided at its ends), so no node leaves the fluid.
     build(A_, Rmax, step, std::max(-2 * D - 3 * step, -2 * h), 0.0, true);
@@ -73,6 +76,8 @@ class TabulatedFiniteDepthGreen final : public WaveGreenFunction {
 
   WavePart evaluate(double R, double z, double zeta) const override {
     const double v = z + zeta, d = z - zeta;
+    // Outside the tabulated extent (a caller that asked beyond it): the exact kernel.
+    if (R > R_limit_ || v < v_limit_ || std::abs(d) > d_limit_) return exact_->evaluate(R, z, zeta);
     const Node a = A_.at(R, v);
     const Node b = B_.at(R, std::abs(d));
     const double sd = d < 0 ? -1.0 : 1.0;  // B is even in d
@@ -140,7 +145,7 @@ class TabulatedFiniteDepthGreen final : public WaveGreenFunction {
     }
   }
 
-  double K_, h_, k0_, v0_{0};
+  double K_, h_, k0_, v0_{0}, R_limit_{0}, v_limit_{0}, d_limit_{0};
   std::unique_ptr<WaveGreenFunction> exact_;
   Grid A_, B_;
 };

@@ -385,7 +385,8 @@ FrequencyResult BemSolver::solve(double omega, const std::vector<double>& headin
     const Panel& p = s.mesh.panels[i];
     for (std::size_t b = 0; b < nh; ++b) {
       cdouble dn = 0;
-      for (const QuadraturePoint& q : s.force_points[i]) dn += q.weight * waves[b].velocity(q.point).dot(p.normal.cast<cdouble>());
+      // n·∇φ_I (Eigen's dot() conjugates its first argument: keep the real normal first).
+      for (const QuadraturePoint& q : s.force_points[i]) dn += q.weight * p.normal.cast<cdouble>().dot(waves[b].velocity(q.point));
       sigma(i, 6 + static_cast<Eigen::Index>(b)) = -dn / p.area;
     }
   }
@@ -470,6 +471,114 @@ FrequencyResult BemSolver::solve(double omega, const std::vector<double>& headin
   out.assembly_seconds = std::chrono::duration<double>(t_assembled - t_start).count();
   out.factorisation_seconds = lu_seconds;
   out.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  return out;
+}
+
+FieldPointResult BemSolver::field_points(const FrequencyResult& result, const std::vector<double>& heading_deg,
+                                         const std::vector<Vec3>& points) const {
+  const Impl& s = *impl_;
+  const std::size_t nh = heading_deg.size();
+  if (static_cast<std::size_t>(result.diffraction_potential.cols()) != nh ||
+      static_cast<std::size_t>(result.radiation_potential.rows()) != s.n) {
+    throw std::invalid_argument("field_points: the result does not belong to this solver and these headings");
+  }
+  const double omega = result.omega, K = omega * omega / s.env.g;
+  // Refuse points inside the body or too close to a panel (the constant-panel potential is not
+  // resolved there).
+  for (std::size_t q = 0; q < points.size(); ++q) {
+    const Vec3& x = points[q];
+    if (x.z() > 1e-9 * (1 + std::abs(x.z())) || (!s.env.infinite_depth() && x.z() < -s.env.depth)) {
+      throw InputError("field point " + std::to_string(q + 1) + " is outside the water (z must be in [-h, 0])");
+    }
+    double solid_angle = 0;
+    for (std::size_t j = 0; j < s.n; ++j) {
+      const Panel& p = s.mesh.panels[j];
+      if ((x - p.centroid).norm() < 0.5 * p.diameter) {
+        throw InputError("field point " + std::to_string(q + 1) + " is closer to the hull than half a panel (panel " +
+                         std::to_string(j + 1) + ")");
+      }
+      solid_angle += rankine_integrals(s.edges[j], x).dipole + rankine_integrals(s.surface_image[j], x).dipole;
+    }
+    if (solid_angle < -2 * pi) throw InputError("field point " + std::to_string(q + 1) + " is inside the body");
+  }
+  // The kernel's tables must cover the distances from the field points to the panels too.
+  GreenExtent extent = s.extent;
+  for (const Vec3& x : points) {
+    for (const Panel& p : s.mesh.panels) {
+      extent.max_horizontal_distance = std::max(extent.max_horizontal_distance, (x - p.centroid).head<2>().norm() + p.diameter);
+    }
+    extent.min_z = std::min(extent.min_z, x.z());
+  }
+  const std::unique_ptr<WaveGreenFunction> green =
+      s.env.infinite_depth() ? make_deep_water_green(K) : make_finite_depth_green(K, s.env.depth, extent);
+  std::vector<IncidentWave> waves;
+  for (double beta : heading_deg) waves.emplace_back(omega, result.wavenumber, s.env.depth, s.env.g, beta * pi / 180.0);
+  // Scattered potential and normal velocity on the panels (panel averages of φ_I, as in solve()).
+  const Eigen::Index n = static_cast<Eigen::Index>(s.n), m = 6 + static_cast<Eigen::Index>(nh);
+  Eigen::MatrixXcd phi(n, m), sigma(n, m);
+  phi.leftCols(6) = result.radiation_potential;
+  sigma.leftCols(6) = s.normals.cast<cdouble>();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Panel& p = s.mesh.panels[i];
+    for (std::size_t b = 0; b < nh; ++b) {
+      cdouble mean_phi = 0, mean_dn = 0;
+      for (const QuadraturePoint& qp : s.force_points[i]) {
+        mean_phi += qp.weight * waves[b].potential(qp.point);
+        mean_dn += qp.weight * p.normal.cast<cdouble>().dot(waves[b].velocity(qp.point));
+      }
+      phi(i, 6 + b) = result.diffraction_potential(i, static_cast<Eigen::Index>(b)) - mean_phi / p.area;
+      sigma(i, 6 + b) = -mean_dn / p.area;
+    }
+  }
+  const bool finite = !s.env.infinite_depth();
+  const Eigen::Index np = static_cast<Eigen::Index>(points.size());
+  Eigen::MatrixXcd field(np, m);
+#pragma omp parallel for schedule(dynamic, 1)
+  for (Eigen::Index q = 0; q < np; ++q) {
+    const Vec3& x = points[q];
+    Eigen::RowVectorXcd acc = Eigen::RowVectorXcd::Zero(m);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const Panel& p = s.mesh.panels[j];
+      RankineIntegrals direct = rankine_integrals(s.edges[j], x), image = rankine_integrals(s.surface_image[j], x);
+      double sr = direct.source + image.source, dr = direct.dipole + image.dipole;
+      if (finite) {
+        const RankineIntegrals bed = rankine_integrals(s.seabed_image[j], x);
+        sr += bed.source, dr += bed.dipole;
+      }
+      cdouble sw = 0, dw = 0;
+      const Vec3 img(p.centroid.x(), p.centroid.y(), -p.centroid.z());
+      const bool near = (x - img).norm() < near_image_diameters * p.diameter;
+      auto add = [&](const Vec3& xi, double weight) {
+        const double dx = x.x() - xi.x(), dy = x.y() - xi.y(), R = std::sqrt(dx * dx + dy * dy);
+        const WavePart w = green->evaluate(R, x.z(), xi.z());
+        sw += weight * w.value;
+        const double radial = R > 0 ? (p.normal.x() * dx + p.normal.y() * dy) / R : 0.0;
+        dw += weight * (-w.d_dR * radial + w.d_dzeta * p.normal.z());
+      };
+      if (near) {
+        for (const QuadraturePoint& qp : s.fine_points[j]) add(qp.point, qp.weight);
+      } else {
+        add(p.centroid, p.area);
+      }
+      const cdouble S = sr + sw, D = dr + dw;
+      acc += (D * phi.row(j) - S * sigma.row(j)) / (4 * pi);
+    }
+    field.row(q) = acc;
+  }
+  FieldPointResult out;
+  out.radiation_potential = field.leftCols(6);
+  out.incident_potential.resize(np, static_cast<Eigen::Index>(nh));
+  out.diffraction_potential.resize(np, static_cast<Eigen::Index>(nh));
+  out.diffraction_elevation.resize(np, static_cast<Eigen::Index>(nh));
+  for (Eigen::Index q = 0; q < np; ++q) {
+    for (std::size_t b = 0; b < nh; ++b) {
+      const cdouble inc = waves[b].potential(points[q]);
+      out.incident_potential(q, static_cast<Eigen::Index>(b)) = inc;
+      out.diffraction_potential(q, static_cast<Eigen::Index>(b)) = inc + field(q, 6 + static_cast<Eigen::Index>(b));
+      out.diffraction_elevation(q, static_cast<Eigen::Index>(b)) =
+          cdouble(0, -omega / s.env.g) * out.diffraction_potential(q, static_cast<Eigen::Index>(b));
+    }
+  }
   return out;
 }
 

@@ -34,6 +34,17 @@ struct SolverOptions {
   bool remove_irregular_frequencies{false};
 };
 
+/// Potentials and free-surface elevation at field points in the fluid, per unit wave amplitude
+/// (or unit body velocity for radiation), e^{iωt}, from the body-surface solution.
+struct FieldPointResult {
+  Eigen::MatrixXcd radiation_potential;    ///< points × 6, per unit velocity of mode j [m²/s per m/s]
+  Eigen::MatrixXcd diffraction_potential;  ///< points × headings, φ_I + φ_S [m²/s per m]
+  Eigen::MatrixXcd incident_potential;     ///< points × headings, φ_I alone
+  /// Elevation η = −(iω/g) φ of the fixed body's diffraction field (points at z = 0), per unit
+  /// incident amplitude: its modulus is the crest amplification factor [-].
+  Eigen::MatrixXcd diffraction_elevation;
+};
+
 /// Owns the frequency-independent parts of a mesh (geometry, Rankine integrals) and the work
 /// matrices, reused for every frequency.
 class BemSolver final {
@@ -48,6 +59,12 @@ class BemSolver final {
   [[nodiscard]] FrequencyResult solve(double omega, const std::vector<double>& heading_deg);
 
   [[nodiscard]] const Hydrostatics& hydrostatics() const;
+
+  /// Field-point potentials from a result of solve() at the same frequency and headings:
+  /// 4π φ(x) = ∫_S (φ ∂G/∂n_ξ − G ∂φ/∂n) dS for x in the fluid. Throws InputError for a point
+  /// inside the body (double-body solid angle −4π) or closer to the hull than half a panel.
+  [[nodiscard]] FieldPointResult field_points(const FrequencyResult& result, const std::vector<double>& heading_deg,
+                                              const std::vector<Vec3>& points) const;
   /// Number of symmetry operations used (1, 2 or 4).
   [[nodiscard]] int symmetry_order() const;
   /// Bytes of matrices a solve of `panels` panels with `symmetry_order` operations allocates.

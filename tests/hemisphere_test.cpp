@@ -59,3 +59,24 @@ TEST(HemisphereHulme, HeaveAndSurgeWithinOnePercentAndConverging) {
 }
 
 }  // namespace
+
+namespace {
+
+// Long-wave limit of the heave excitation (Newman 1977 §6.18): as K a → 0 the diffraction force
+// tends to C33 − ω² (ρ V + A33). This checks the phase of the incident-wave normal velocity on
+// the right-hand side, to which Haskind-vs-diffraction is blind (both use it). At K a = 0.01 the
+// remaining O((Ka)²) terms are below 1e-3.
+TEST(HemisphereHulme, HeaveExcitationLongWaveLimit) {
+  const PanelMesh mesh = make_floating_hemisphere(1.0, 8, 32);
+  bem::Environment env;
+  bem::BemSolver solver(mesh, env);
+  const double omega = std::sqrt(0.01 * env.g);
+  const bem::FrequencyResult r = solver.solve(omega, {0.0, 60.0});
+  const double limit = solver.hydrostatics().stiffness(2, 2) - omega * omega * (env.rho * solver.hydrostatics().volume + r.added_mass(2, 2));
+  for (const auto& x : r.excitation_diffraction) {
+    EXPECT_NEAR(x(2).real() / limit, 1.0, 1e-3);
+    EXPECT_LT(std::abs(x(2).imag()), 1e-3 * limit);
+  }
+}
+
+}  // namespace
