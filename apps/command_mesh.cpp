@@ -1,6 +1,7 @@
 // `tethys mesh` (see command_mesh.hpp): reads the model (io), meshes it (mesher), writes (io).
 #include "apps/command_mesh.hpp"
 
+#include "io/mesh_readers.hpp"
 #include "io/mesh_writers.hpp"
 #include "io/model_reader.hpp"
 #include "mesher/errors.hpp"
@@ -24,7 +25,7 @@ std::string fixed(double value, int decimals) {
 }
 
 struct MeshOptions {
-  std::string model, out, format;
+  std::string model, out, format, foreign;
   bool help{false};
 };
 
@@ -47,8 +48,8 @@ MeshOptions parse(const std::vector<std::string>& args) {
       arg = arg.substr(0, eq);
       inline_value = true;
     }
-    if (arg != "--out" && arg != "--format") {
-      throw InputError("unknown option '" + arg + "' for mesh (the options are --out DIR, --format stl|obj|ply)");
+    if (arg != "--out" && arg != "--format" && arg != "--mesh") {
+      throw InputError("unknown option '" + arg + "' for mesh (the options are --out DIR, --format stl|obj|ply, --mesh FILE)");
     }
     if (!inline_value) {
       if (n + 1 >= args.size() || args[n + 1].rfind("--", 0) == 0) throw InputError(arg + " needs a value");
@@ -57,6 +58,8 @@ MeshOptions parse(const std::vector<std::string>& args) {
     if (value.empty()) throw InputError(arg + " needs a value");
     if (arg == "--out") {
       options.out = value;
+    } else if (arg == "--mesh") {
+      options.foreign = value;
     } else {
       if (value != "stl" && value != "obj" && value != "ply") throw InputError("--format: '" + value + "' is not one of stl, obj, ply");
       options.format = value;
@@ -70,14 +73,16 @@ MeshOptions parse(const std::vector<std::string>& args) {
 }  // namespace
 
 std::string mesh_usage() {
-  return "usage: tethys mesh MODEL.yaml --out DIR [--format stl|obj|ply]\n"
+  return "usage: tethys mesh MODEL.yaml --out DIR [--format stl|obj|ply] [--mesh FILE]\n"
          "\n"
          "Panels the space-frame model (joints and members, docs/model_schema.md): members become\n"
          "area-preserving polygon tubes and boxes, are united (internal walls removed) and clipped\n"
          "at z = 0 and at the model's symmetry planes, and the interior waterplane gets lid panels.\n"
          "Writes, in DIR: NAME.gdf (hull), NAME_lid.gdf (lids), panel_members.csv (panel, member,\n"
          "is_lid), members.csv (the member table), NAME.vtp (ParaView, member id per panel) and\n"
-         "NAME_quality.txt (the quality report); with --format also NAME.stl/.obj/.ply.\n";
+         "NAME_quality.txt (the quality report); with --format also NAME.stl/.obj/.ply.\n"
+         "With --mesh FILE (.gdf, .dat, .stl, .obj, .ply), that mesh is used instead and each of its\n"
+         "panels is given to the model member that contains or is nearest to it (0 = none).\n";
 }
 
 int run_mesh_command(const std::vector<std::string>& args) {
@@ -88,7 +93,8 @@ int run_mesh_command(const std::vector<std::string>& args) {
       return 0;
     }
     const SpaceFrameModel model = io::read_model(options.model);
-    const SpaceFrameMesh result = mesh_space_frame(model);
+    const SpaceFrameMesh result =
+        options.foreign.empty() ? mesh_space_frame(model) : assign_foreign_mesh(model, io::read_mesh(options.foreign).mesh);
     const std::vector<std::string> written = io::write_mesher_outputs(result, options.out, options.format);
     const MeshQuality& q = result.quality;
     say("mesh " + result.mesh.name + ": " + std::to_string(q.hull_panels) + " hull + " + std::to_string(q.lid_panels) +

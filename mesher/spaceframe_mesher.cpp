@@ -3,6 +3,7 @@
 
 #include "mesher/boolean_ops.hpp"
 #include "mesher/errors.hpp"
+#include "mesher/member_assignment.hpp"
 #include "mesher/mesh_checks.hpp"
 
 #include <algorithm>
@@ -245,6 +246,87 @@ double aspect_ratio(const Panel& p) {
   return p.vertex_count == 4 ? longest * longest / p.area : longest * longest / (2 * p.area);
 }
 
+/// The member table and the quality report of `result.mesh` against `result.expanded`.
+void tabulate(SpaceFrameMesh& result) {
+  const PanelMesh& mesh = result.mesh;
+  const SpaceFrameModel& full = result.expanded;
+  std::map<int, std::size_t> row_of;
+  for (const Member& m : full.members) {
+    MemberTableRow row;
+    row.member_id = m.id;
+    row.name = m.name;
+    row.mirror_of = m.mirror_of;
+    row.kind = m.kind;
+    const MemberSolid solid = member_solid(full, m, load_free_extent(full, m));
+    row.displaced_volume = solid.submerged_volume();
+    row.waterplane_area = solid.waterplane_area();
+    const double length = (joint_position(full, m.joint_b) - joint_position(full, m.joint_a)).norm();
+    row.section_area_a = m.section.area(m.end_offset[0] / length);
+    row.section_area_b = m.section.area(1 - m.end_offset[1] / length);
+    row.end_a = solid.start;
+    row.end_b = solid.end;
+    row_of[m.id] = result.members.size();
+    result.members.push_back(row);
+  }
+  MeshQuality& q = result.quality;
+  double aspect_sum = 0;
+  q.min_panel_area = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < mesh.size(); ++i) {
+    const Panel& p = mesh.panels[i];
+    const auto row = row_of.find(mesh.member[i].value);
+    if (mesh.kind[i] == PanelKind::lid) {
+      ++q.lid_panels;
+      q.waterplane_area += p.area;
+      if (row != row_of.end()) ++result.members[row->second].lid_panels;
+      continue;
+    }
+    ++q.hull_panels;
+    (p.vertex_count == 3 ? q.triangles : q.quadrilaterals) += 1;
+    const double ar = aspect_ratio(p);
+    q.max_aspect_ratio = std::max(q.max_aspect_ratio, ar);
+    aspect_sum += ar;
+    q.max_panel_diameter = std::max(q.max_panel_diameter, p.diameter);
+    q.min_panel_area = std::min(q.min_panel_area, p.area);
+    if (row != row_of.end()) {
+      ++result.members[row->second].hull_panels;
+      result.members[row->second].wetted_area += p.area;
+    }
+  }
+  q.mean_aspect_ratio = q.hull_panels ? aspect_sum / q.hull_panels : 0;
+  q.volume_estimates = divergence_volumes(mesh);
+  // Without lids (a foreign mesh) the waterline is open by design; it is no gap.
+  const bool has_lids = std::find(mesh.kind.begin(), mesh.kind.end(), PanelKind::lid) != mesh.kind.end();
+  for (const OpenEdge& e : open_edges(mesh, true)) {
+    if (!has_lids && std::abs(e.a.z()) < 1e-6 && std::abs(e.b.z()) < 1e-6) continue;
+    ++q.open_edges;
+    q.gap_length += (e.b - e.a).norm();
+  }
+  if (q.open_edges > 0) {
+    q.warnings.push_back("the mesh has " + std::to_string(q.open_edges) + " open edges (gaps) of total length " +
+                         shown(q.gap_length, 4) + " m");
+  }
+  for (const Member& m : full.members) {
+    const MemberTableRow& row = result.members[row_of[m.id]];
+    if (m.kind == MemberKind::panelled && row.hull_panels == 0 && row.displaced_volume > 0) {
+      q.warnings.push_back(m.label() + " is wetted but got no panels (it lies inside other members)");
+    }
+    if (m.kind == MemberKind::panelled) {
+      // Smooth sections: the polygon keeps the area, so the polygonal solid's volume is the smooth one's.
+      q.space_frame_volume += row.displaced_volume;
+      q.space_frame_waterplane += row.waterplane_area;
+    }
+  }
+  if (full.solve && !full.solve->omega.empty() && q.max_panel_diameter > 0) {
+    const Environment env = full.environment.value_or(Environment{});
+    q.shortest_wavelength = shortest_wavelength(full.solve->omega, env.depth, env.g);
+    q.panels_per_wavelength = *q.shortest_wavelength / q.max_panel_diameter;
+    if (*q.panels_per_wavelength < 5) {
+      q.warnings.push_back("the largest panel (" + shown(q.max_panel_diameter, 3) + " m) is more than a fifth of the shortest wavelength (" +
+                           shown(*q.shortest_wavelength, 3) + " m): refine the mesh or drop the highest frequencies");
+    }
+  }
+}
+
 }  // namespace
 
 double shortest_wavelength(const std::vector<double>& omega, double depth, double g) {
@@ -268,23 +350,42 @@ double shortest_wavelength(const std::vector<double>& omega, double depth, doubl
 std::vector<OpenEdge> open_edges(const PanelMesh& mesh, bool include_lids) {
   double size = 1;
   for (const Panel& p : mesh.panels) size = std::max(size, p.centroid.cwiseAbs().maxCoeff());
-  const double q = 1e-9 * size;
-  using Key = std::array<long long, 3>;
-  auto key = [&](const Vec3& v) {
-    return Key{std::llround(v.x() / q), std::llround(v.y() / q), std::llround(v.z() / q)};
+  // Vertices within 1e-7 of the mesh size are one (GDF files keep 9 digits, and non-planar quads
+  // are projected on their mean plane): a grid of that cell, searched in the 27 cells around.
+  const double tol = 1e-7 * size;
+  using Cell = std::array<long long, 3>;
+  std::map<Cell, std::vector<int>> grid;
+  std::vector<Vec3> unique;
+  auto vertex_id = [&](const Vec3& v) {
+    const Cell c{static_cast<long long>(std::floor(v.x() / tol)), static_cast<long long>(std::floor(v.y() / tol)),
+                 static_cast<long long>(std::floor(v.z() / tol))};
+    for (long long dx = -1; dx <= 1; ++dx) {
+      for (long long dy = -1; dy <= 1; ++dy) {
+        for (long long dz = -1; dz <= 1; ++dz) {
+          const auto it = grid.find({c[0] + dx, c[1] + dy, c[2] + dz});
+          if (it == grid.end()) continue;
+          for (const int k : it->second) {
+            if ((unique[k] - v).norm() <= tol) return k;
+          }
+        }
+      }
+    }
+    grid[c].push_back(static_cast<int>(unique.size()));
+    unique.push_back(v);
+    return static_cast<int>(unique.size()) - 1;
   };
-  std::map<std::pair<Key, Key>, int> count;
-  std::map<std::pair<Key, Key>, OpenEdge> where;
+  std::map<std::pair<int, int>, int> count;
+  std::map<std::pair<int, int>, OpenEdge> where;
   for (std::size_t i = 0; i < mesh.size(); ++i) {
     if (!include_lids && mesh.kind[i] == PanelKind::lid) continue;
     const Panel& p = mesh.panels[i];
     for (int k = 0; k < p.vertex_count; ++k) {
       const Vec3& a = p.vertices[k];
       const Vec3& b = p.vertices[(k + 1) % p.vertex_count];
-      Key ka = key(a), kb = key(b);
-      if (kb < ka) std::swap(ka, kb);
-      ++count[{ka, kb}];
-      where[{ka, kb}] = {a, b};
+      const int ia = vertex_id(a), ib = vertex_id(b);
+      const std::pair<int, int> key{std::min(ia, ib), std::max(ia, ib)};
+      ++count[key];
+      where[key] = {a, b};
     }
   }
   std::vector<OpenEdge> out;
@@ -625,83 +726,38 @@ SpaceFrameMesh mesh_space_frame(const SpaceFrameModel& model) {
   mesh.symmetric_about_yz = model.symmetric_x;
   mesh.symmetric_about_xz = model.symmetric_y;
 
-  // Member table.
-  std::map<int, std::size_t> row_of;
-  for (const Member& m : full.members) {
-    MemberTableRow row;
-    row.member_id = m.id;
-    row.name = m.name;
-    row.mirror_of = m.mirror_of;
-    row.kind = m.kind;
-    const MemberSolid solid = member_solid(full, m, load_free_extent(full, m));
-    row.displaced_volume = solid.submerged_volume();
-    row.waterplane_area = solid.waterplane_area();
-    const double length = (joint_position(full, m.joint_b) - joint_position(full, m.joint_a)).norm();
-    row.section_area_a = m.section.area(m.end_offset[0] / length);
-    row.section_area_b = m.section.area(1 - m.end_offset[1] / length);
-    row.end_a = solid.start;
-    row.end_b = solid.end;
-    row_of[m.id] = result.members.size();
-    result.members.push_back(row);
-  }
+  tabulate(result);
   MeshQuality& q = result.quality;
-  double aspect_sum = 0;
-  q.min_panel_area = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < mesh.size(); ++i) {
-    const Panel& p = mesh.panels[i];
-    const auto row = row_of.find(mesh.member[i].value);
-    if (mesh.kind[i] == PanelKind::lid) {
-      ++q.lid_panels;
-      q.waterplane_area += p.area;
-      if (row != row_of.end()) ++result.members[row->second].lid_panels;
-      continue;
-    }
-    ++q.hull_panels;
-    (p.vertex_count == 3 ? q.triangles : q.quadrilaterals) += 1;
-    const double ar = aspect_ratio(p);
-    q.max_aspect_ratio = std::max(q.max_aspect_ratio, ar);
-    aspect_sum += ar;
-    q.max_panel_diameter = std::max(q.max_panel_diameter, p.diameter);
-    q.min_panel_area = std::min(q.min_panel_area, p.area);
-    if (row != row_of.end()) {
-      ++result.members[row->second].hull_panels;
-      result.members[row->second].wetted_area += p.area;
-    }
-  }
-  q.mean_aspect_ratio = q.hull_panels ? aspect_sum / q.hull_panels : 0;
-  q.volume_estimates = divergence_volumes(mesh);
-  for (const OpenEdge& e : open_edges(mesh, true)) {
-    ++q.open_edges;
-    q.gap_length += (e.b - e.a).norm();
-  }
-  if (q.open_edges > 0) {
-    q.warnings.push_back("the mesh has " + std::to_string(q.open_edges) + " open edges (gaps) of total length " +
-                         shown(q.gap_length, 4) + " m");
-  }
   if (dropped_slivers > 0) {
     q.warnings.push_back(std::to_string(dropped_slivers) + " zero-area pieces of cut panels were left out");
   }
-  for (const Member& m : full.members) {
-    const MemberTableRow& row = result.members[row_of[m.id]];
-    if (m.kind == MemberKind::panelled && row.hull_panels == 0 && row.displaced_volume > 0) {
-      q.warnings.push_back(m.label() + " is wetted but got no panels (it lies inside other members)");
-    }
-    if (m.kind == MemberKind::panelled) {
-      // Smooth sections: the polygon keeps the area, so the polygonal solid's volume is the smooth one's.
-      q.space_frame_volume += row.displaced_volume;
-      q.space_frame_waterplane += row.waterplane_area;
-    }
-  }
-  if (full.solve && !full.solve->omega.empty() && q.max_panel_diameter > 0) {
-    const Environment env = full.environment.value_or(Environment{});
-    q.shortest_wavelength = shortest_wavelength(full.solve->omega, env.depth, env.g);
-    q.panels_per_wavelength = *q.shortest_wavelength / q.max_panel_diameter;
-    if (*q.panels_per_wavelength < 5) {
-      q.warnings.push_back("the largest panel (" + shown(q.max_panel_diameter, 3) + " m) is more than a fifth of the shortest wavelength (" +
-                           shown(*q.shortest_wavelength, 3) + " m): refine the mesh or drop the highest frequencies");
-    }
-  }
   q.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
+  return result;
+}
+
+SpaceFrameMesh assign_foreign_mesh(const SpaceFrameModel& model, PanelMesh mesh) {
+  const auto clock_start = std::chrono::steady_clock::now();
+  validate_model(model);
+  SpaceFrameMesh result;
+  result.expanded = expand_symmetry(model);
+  std::vector<double> reach;
+  for (const Member& m : result.expanded.members) {
+    if (m.kind != MemberKind::panelled) continue;
+    result.solids.push_back(member_solid(result.expanded, m, load_free_extent(result.expanded, m)));
+    reach.push_back(0.1 * m.section.largest_size());
+  }
+  std::vector<AssignmentQuery> queries;
+  for (const Panel& p : mesh.panels) queries.push_back({p.centroid, p.normal, p.diameter});
+  mesh.member = nearest_members(queries, result.solids, reach);
+  result.mesh = std::move(mesh);
+  if (result.mesh.name.empty()) result.mesh.name = model.name;
+  tabulate(result);
+  int unassigned = 0;
+  for (const MemberId id : result.mesh.member) unassigned += id.value == 0;
+  if (unassigned > 0) {
+    result.quality.warnings.push_back(std::to_string(unassigned) + " panels fit no member and have member 0 (hull)");
+  }
+  result.quality.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
   return result;
 }
 

@@ -32,11 +32,11 @@ struct MemberTableRow {
 /// The quality report of a space-frame mesh.
 struct MeshQuality {
   int hull_panels{0}, lid_panels{0}, triangles{0}, quadrilaterals{0};
-  double max_aspect_ratio{0};     ///< longest edge / (2 area / longest edge): 1 for a square... (see .cpp)
+  double max_aspect_ratio{0};     ///< longest edge^2 / area (quads), / (2 area) (triangles): 1 for a square
   double mean_aspect_ratio{0};
   double max_panel_diameter{0};   ///< [m], hull panels
   double min_panel_area{0};       ///< [m^2], hull panels
-  int open_edges{0};              ///< hull+lid edges used by one panel only (0 for a watertight body)
+  int open_edges{0};              ///< edges used by one panel only (0 for a watertight body; the waterline of a mesh without lids does not count)
   double gap_length{0};           ///< their total length [m]
   Vec3 volume_estimates{Vec3::Zero()};  ///< ∫x n_x, ∫y n_y, ∫z n_z over the hull [m^3]
   double waterplane_area{0};      ///< area of the lid panels [m^2]
@@ -66,7 +66,14 @@ struct SpaceFrameMesh {
 /// the booleans fail.
 [[nodiscard]] SpaceFrameMesh mesh_space_frame(const SpaceFrameModel& model);
 
-/// Edges used by exactly one panel of `mesh` (vertices matched by position to 1e-9 of the mesh
+/// A mesh made elsewhere (read from STL/OBJ/PLY/GDF/NEMOH) with each panel given to a member of
+/// `model` (validated first): the member whose load-free solid contains the centroid, else the
+/// nearest within a tenth of its section size, else member 0 ("hull"); Embree does the queries.
+/// The member table and quality report are filled as for a mesh of the mesher's own; `solids`
+/// holds the load-free solids used. The mesh's panels, order and symmetry flags are kept.
+[[nodiscard]] SpaceFrameMesh assign_foreign_mesh(const SpaceFrameModel& model, PanelMesh mesh);
+
+/// Edges used by exactly one panel of `mesh` (vertices matched by position to 1e-7 of the mesh
 /// size); with `include_lids` false the lid panels are left out (then the waterline is open).
 struct OpenEdge {
   Vec3 a, b;

@@ -137,6 +137,13 @@ TEST(MesherCommand, BadInputGivesOneLine) {
   EXPECT_NE(run_tethys("mesh '" + model.string() + "' --out d").output.find("bad.yaml:5: member 1: joint 'c' is not defined"),
             std::string::npos);
   EXPECT_EQ(run_tethys("mesh --help").status, 0);
+  // A foreign mesh: the bundled hemisphere GDF given to the cone stack of meshes/hemisphere.yaml.
+  const fs::path foreign = dir / "foreign";
+  const RunResult assigned = run_tethys("mesh '" + model_path("hemisphere") + "' --mesh '" + std::string(TETHYS_SOURCE_DIR) +
+                                        "/meshes/hemisphere.gdf' --out '" + foreign.string() + "'");
+  EXPECT_EQ(assigned.status, 0) << assigned.output;
+  EXPECT_EQ(assigned.output.find("warning"), std::string::npos) << assigned.output;
+  EXPECT_EQ(lines_of(foreign / "panel_members.csv").size(), 1u + 1024u);
   EXPECT_EQ(run_tethys("help mesh").status, 0);
 }
 
