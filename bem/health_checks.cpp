@@ -74,6 +74,20 @@ double difference(const Mat6& m, const Mat6& reference) {
   return worst;
 }
 
+/// Directions for the far-field damping integral over θ. The Kochin functions of a body reaching
+/// r_max from the z axis carry angular harmonics up to about K r_max, their products up to
+/// 2 K r_max, and the trapezoidal rule with n points is exact below harmonic n: 2 K r_max + 16,
+/// at least 32, in steps of 8 (128 fixed would cost 4x more on a small body at low frequency).
+int kochin_directions(const PanelMesh& mesh, double K) {
+  double r_max = 0;
+  for (const Panel& p : mesh.panels) {
+    for (int k = 0; k < p.vertex_count; ++k) r_max = std::max(r_max, std::hypot(p.vertices[k].x(), p.vertices[k].y()));
+  }
+  const double wanted = 2 * K * r_max + 16;
+  if (!std::isfinite(wanted) || wanted > 4096) return 4096;
+  return std::max(32, 8 * static_cast<int>(std::ceil(wanted / 8)));
+}
+
 }  // namespace
 
 HealthReport check_health(const FrequencyResult& result, const PanelMesh& mesh, const Environment& environment,
@@ -131,7 +145,8 @@ HealthReport check_health(const FrequencyResult& result, const PanelMesh& mesh, 
   // Energy balance: the damping equals the power radiated to infinity (deep water Kochin functions).
   if (environment.infinite_depth() && result.radiation_potential.rows() == static_cast<Eigen::Index>(mesh.size()) &&
       result.radiation_potential.cols() == 6 && result.omega > 0) {
-    const Mat6 far = scaled(far_field_radiation_damping(mesh, result, environment.rho, environment.g, reference_point),
+    const Mat6 far = scaled(far_field_radiation_damping(mesh, result, environment.rho, environment.g, reference_point,
+                                                        kochin_directions(mesh, result.omega * result.omega / environment.g)),
                             length);
     const double measure = difference(far, b);
     report.energy_difference = std::isfinite(measure) ? measure : INFINITY;

@@ -10,12 +10,15 @@ std::vector<std::complex<double>> kochin_function(const PanelMesh& mesh, const E
                                                   const Eigen::VectorXcd& normal_velocity, double K,
                                                   const std::vector<double>& theta_rad) {
   std::vector<std::complex<double>> H(theta_rad.size());
+  // The Gauss points once, not once per direction (they were most of the cost).
+  std::vector<std::vector<QuadraturePoint>> points(mesh.size());
+  for (std::size_t i = 0; i < mesh.size(); ++i) points[i] = quadrature_points(mesh.panels[i], 2);
   for (std::size_t t = 0; t < theta_rad.size(); ++t) {
     const double c = std::cos(theta_rad[t]), s = std::sin(theta_rad[t]);
     std::complex<double> sum = 0;
     for (std::size_t i = 0; i < mesh.size(); ++i) {
       const Panel& p = mesh.panels[i];
-      for (const QuadraturePoint& q : quadrature_points(p, 2)) {
+      for (const QuadraturePoint& q : points[i]) {
         const std::complex<double> E = std::exp(std::complex<double>(K * q.point.z(), K * (q.point.x() * c + q.point.y() * s)));
         const std::complex<double> dE = E * std::complex<double>(K * p.normal.z(), K * (p.normal.x() * c + p.normal.y() * s));
         sum += q.weight * (potential(static_cast<Eigen::Index>(i)) * dE - normal_velocity(static_cast<Eigen::Index>(i)) * E);
