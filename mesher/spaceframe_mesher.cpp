@@ -13,6 +13,7 @@
 #include <numbers>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 namespace tethys {
 namespace {
@@ -45,12 +46,6 @@ struct SourceFace {
 };
 
 double triangle_area(const Vec3& a, const Vec3& b, const Vec3& c) { return 0.5 * (b - a).cross(c - a).norm(); }
-
-/// Solid of `member` with the extension rules applied (see decide_extent).
-struct PlannedMember {
-  const Member* member{nullptr};
-  MemberExtent extent;
-};
 
 bool on_plane(const Vec3& p, int axis, double tol) { return std::abs(p[axis]) <= tol; }
 
@@ -658,7 +653,11 @@ SpaceFrameMesh mesh_space_frame(const SpaceFrameModel& model) {
         ++dropped_slivers;
         continue;
       }
-      quarter.add(make_panel({a, b, c}), member);
+      try {
+        quarter.add(make_panel({a, b, c}), member);
+      } catch (const std::invalid_argument&) {
+        ++dropped_slivers;  // two vertices within make_panel's 1e-12 but not welded: a sliver
+      }
     }
   }
 
