@@ -1,7 +1,9 @@
 // The `tethys` program (DESIGN.md, "The command line"): parses flags and calls the libraries.
 // Bad input: one line "tethys: ..." on standard error and exit status 2; other failures exit 1.
 #include "apps/cli_options.hpp"
+#include "apps/command_analyse.hpp"
 #include "apps/command_mesh.hpp"
+#include "apps/solve_mesh.hpp"
 
 #include "bem/health_checks.hpp"
 #include "bem/solver.hpp"
@@ -194,6 +196,15 @@ int solve(const cli::SolveOptions& options) {
   const std::string name =
       mesh.name.empty() ? std::filesystem::path(options.mesh).stem().string() : mesh.name;
 
+  return cli::solve_mesh(options, mesh, environment, ulen, name);
+}
+
+}  // namespace
+
+namespace tethys::cli {
+
+int solve_mesh(const SolveOptions& options, const PanelMesh& mesh, const bem::Environment& environment, double ulen,
+               const std::string& name, bem::HydroDatabase* result_database) {
   const std::size_t n = mesh.size();
   const bem::SymmetryPlanes planes = symmetry_planes(options.symmetry, mesh);
   Progress* progress = nullptr;
@@ -293,6 +304,7 @@ int solve(const cli::SolveOptions& options) {
     for (const std::string& line : health.summary()) say(line);
     io::write_run_record(out, name, settings, true);
     say("wrote " + writer.path("1").string() + ", .2, .3, .hst, .nc in " + duration(bar.seconds_since_start()));
+    if (result_database) *result_database = std::move(database);
   } catch (const InputError& error) {
     if (progress) progress->interrupt();
     say(error.what());
@@ -305,7 +317,7 @@ int solve(const cli::SolveOptions& options) {
   return 0;
 }
 
-}  // namespace
+}  // namespace tethys::cli
 
 int main(int argc, char** argv) {
   try {
@@ -322,10 +334,9 @@ int main(int argc, char** argv) {
       case cli::Command::mesh:
         return cli::run_mesh_command(invocation.positional);
       case cli::Command::analyse:
+        return cli::run_analyse_command(invocation.positional, argv[0]);
       case cli::Command::demo:
-        say("'" + cli::command_name(invocation.command) +
-            "' is not available yet (it comes with the mesher/motion issues)");
-        return exit_bad_input;
+        return cli::run_demo_command(invocation.positional, argv[0]);
       case cli::Command::none:
         break;
     }

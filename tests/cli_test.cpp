@@ -248,11 +248,13 @@ TEST(CliRun, BadArgumentsGiveOneLineAndStatus2) {
   expect_one_line_error("solve model.yaml --out d", "model files (.yaml) come with the mesher");
 }
 
-TEST(CliRun, LaterCommandsAreNotAvailableYet) {
-  for (const char* command : {"analyse model.yaml --out d", "demo"}) {  // mesh: mesher_outputs_test.cpp
-    const std::string word = std::string(command).substr(0, std::string(command).find(' '));
-    expect_one_line_error(command, "'" + word + "' is not available yet (it comes with the mesher/motion issues)");
-  }
+// analyse and demo run end to end in tests/analyse_test.cpp; here only their flag errors.
+TEST(CliRun, AnalyseAndDemoFlagErrors) {
+  expect_one_line_error("analyse model.yaml", "analyse needs --out DIR");
+  expect_one_line_error("analyse --out d", "analyse needs a model file");
+  expect_one_line_error("analyse model.yaml --out d --threads 0", "--threads");
+  expect_one_line_error("demo model.yaml", "demo takes no model file");
+  expect_one_line_error("demo --frobnicate 1", "unknown option '--frobnicate' for demo");
 }
 
 // The 5-panel box's waterplane is one panel wide: no lid point fits half a spacing from its edges.

@@ -1,0 +1,445 @@
+// `tethys analyse` and `tethys demo` (see command_analyse.hpp). Thin: the model reader (io), the
+// mesher, the shared solve loop (solve_mesh.hpp), the adapter to the motion inputs
+// (model_to_motion.hpp), motion's analyse() and the io writers.
+#include "apps/command_analyse.hpp"
+
+#include "apps/cli_options.hpp"
+#include "apps/model_to_motion.hpp"
+#include "apps/solve_mesh.hpp"
+#include "io/model_reader.hpp"
+#include "io/motion_writers.hpp"
+#include "io/report_writer.hpp"
+#include "mesher/errors.hpp"
+#include "mesher/spaceframe_mesher.hpp"
+#include "motion/analysis.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <numbers>
+#include <optional>
+
+namespace tethys::cli {
+namespace {
+
+constexpr int exit_bad_input = 2;
+constexpr int exit_failure = 1;
+constexpr double pi = std::numbers::pi;
+
+void say(const std::string& line) { std::fprintf(stderr, "tethys: %s\n", line.c_str()); }
+
+std::string fixed(double value, int decimals) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  return buffer;
+}
+
+std::string general(double value, int digits = 4) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
+  return buffer;
+}
+
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+struct Options {
+  std::string model, out;
+  int threads{0};
+  bool help{false};
+};
+
+/// Flags of analyse (model and --out required) and demo (no model; --out defaulted by the caller).
+Options parse(const std::vector<std::string>& args, bool demo) {
+  const std::string command = demo ? "demo" : "analyse";
+  Options options;
+  for (std::size_t n = 0; n < args.size(); ++n) {
+    std::string arg = args[n], value;
+    if (arg == "--help" || arg == "-h") {
+      options.help = true;
+      return options;
+    }
+    if (arg.rfind("--", 0) != 0) {
+      if (demo) throw InputError("demo takes no model file (it runs the bundled ISSC TLP); got '" + arg + "'");
+      if (!options.model.empty()) throw InputError("analyse takes one model file (got '" + options.model + "' and '" + arg + "')");
+      options.model = arg;
+      continue;
+    }
+    bool inline_value = false;
+    if (const auto eq = arg.find('='); eq != std::string::npos) {
+      value = arg.substr(eq + 1);
+      arg = arg.substr(0, eq);
+      inline_value = true;
+    }
+    if (arg != "--out" && arg != "--threads") {
+      throw InputError("unknown option '" + arg + "' for " + command + " (the options are --out DIR, --threads N)");
+    }
+    if (!inline_value) {
+      if (n + 1 >= args.size() || args[n + 1].rfind("--", 0) == 0) throw InputError(arg + " needs a value");
+      value = args[++n];
+    }
+    if (value.empty()) throw InputError(arg + " needs a value");
+    if (arg == "--out") {
+      options.out = value;
+    } else {
+      char* end = nullptr;
+      const long threads = std::strtol(value.c_str(), &end, 10);
+      if (*end != '\0' || threads < 1 || threads > 4096) throw InputError("--threads: '" + value + "' is not a whole number from 1 to 4096");
+      options.threads = static_cast<int>(threads);
+    }
+  }
+  if (!demo && options.model.empty()) throw InputError("analyse needs a model file: tethys analyse MODEL.yaml --out DIR");
+  if (!demo && options.out.empty()) throw InputError("analyse needs --out DIR (where the results go)");
+  return options;
+}
+
+/// What one analysis produced, for the summary and the report.
+struct AnalysisRun {
+  SpaceFrameModel model;
+  SpaceFrameMesh meshed;
+  motion::MotionModel motion_model;
+  bem::HydroDatabase hydro;
+  motion::AnalysisResult result;
+  double read_seconds{0}, mesh_seconds{0}, bem_seconds{0}, motion_seconds{0}, write_seconds{0};
+};
+
+/// Index of the heading nearest to `deg`.
+std::size_t nearest_heading(const std::vector<double>& headings, double deg) {
+  std::size_t best = 0;
+  for (std::size_t h = 1; h < headings.size(); ++h) {
+    if (std::abs(headings[h] - deg) < std::abs(headings[best] - deg)) best = h;
+  }
+  return best;
+}
+
+void print_summary(const AnalysisRun& run) {
+  const motion::AnalysisResult& r = run.result;
+  std::string periods;
+  for (int dof = 0; dof < 6; ++dof) {
+    const double t = r.natural_periods.modes[static_cast<std::size_t>(dof)].period;
+    periods += std::string(dof ? ", " : "") + motion::mode_names[dof] + " " + (std::isfinite(t) ? fixed(t, 2) : "inf");
+  }
+  say("natural periods [s]: " + periods);
+  motion::Vec6 x = r.statics.offset;
+  for (int i = 0; i < 6; ++i) x(i) = std::abs(x(i)) < 1e-9 ? 0.0 : x(i);  // round-off of a symmetric pose
+  say("static offset: surge " + general(x(0)) + " m, sway " + general(x(1)) + " m, heave " + general(x(2)) +
+      " m, roll " + general(x(3) * 180 / pi) + " deg, pitch " + general(x(4) * 180 / pi) + " deg, yaw " +
+      general(x(5) * 180 / pi) + " deg (set-down " + general(r.statics.set_down) + " m)" +
+      (r.statics.converged ? "" : "; WARNING: the static offset did not converge"));
+  if (r.statics.tethers.empty()) {
+    say("no tethers: the platform floats freely (surge, sway and yaw have no stiffness)");
+  } else {
+    double lo = r.statics.tethers.front().tension, hi = lo, sum = 0;
+    int slack = 0;
+    for (const motion::TetherState& t : r.statics.tethers) {
+      lo = std::min(lo, t.tension);
+      hi = std::max(hi, t.tension);
+      sum += t.tension;
+      slack += t.slack ? 1 : 0;
+    }
+    const double unit = hi >= 1e6 ? 1e6 : 1e3;
+    const std::string name = hi >= 1e6 ? " MN" : " kN";
+    say("tether tensions at the offset: " + std::to_string(r.statics.tethers.size()) + " tethers, " + general(lo / unit) +
+        " to " + general(hi / unit) + name + ", total " + general(sum / unit) + name +
+        (slack ? ", " + std::to_string(slack) + " SLACK" : std::string()));
+  }
+}
+
+/// The whole analysis of `model` into `out`. Throws InputError for bad input (one line).
+int analyse_model(AnalysisRun& run, const std::string& model_path, const std::string& out, int threads) {
+  const auto start = std::chrono::steady_clock::now();
+  const SpaceFrameModel& model = run.model;
+  if (!model.mass) {
+    throw InputError(model_path + ": no 'mass:' section; analyse needs the mass properties (mass, centre_of_gravity, radii_of_gyration or inertia)");
+  }
+  auto stage = std::chrono::steady_clock::now();
+  run.meshed = mesh_space_frame(model);
+  run.mesh_seconds = seconds_since(stage);
+  run.motion_model = to_motion_model(run.meshed);
+  const MeshQuality& q = run.meshed.quality;
+  say("mesh " + run.meshed.mesh.name + ": " + std::to_string(q.hull_panels) + " hull + " + std::to_string(q.lid_panels) +
+      " lid panels, volume " + fixed(q.volume_estimates.z(), 1) + " m^3, in " + fixed(run.mesh_seconds, 2) + " s");
+  for (const std::string& warning : q.warnings) say("warning: " + warning);
+  if (run.motion_model.tethers.empty()) say("note: " + model_path + " has no tethers; the platform is analysed floating freely");
+
+  SolveOptions solve;
+  solve.mesh = model_path;
+  solve.out = out;
+  if (model.solve && !model.solve->omega.empty()) {
+    solve.omega = model.solve->omega;
+  } else {
+    solve.omega = parse_omega(default_omega);
+    say(std::string("note: the model has no solve: omega; using ") + default_omega + " rad/s");
+  }
+  if (model.solve && !model.solve->heading_deg.empty()) solve.heading_deg = model.solve->heading_deg;
+  const Environment environment = model.environment.value_or(Environment{});
+  solve.depth = environment.depth;
+  solve.rho = environment.rho;
+  solve.g = environment.g;
+  solve.threads = threads;
+  solve.lid = true;  // DESIGN.md: the lid is not optional for TLPs
+  const Vec3 ref = model.reference_point.value_or(Vec3::Zero());
+  solve.reference_point = {ref.x(), ref.y(), ref.z()};
+  bem::Environment env;
+  env.rho = environment.rho;
+  env.g = environment.g;
+  env.depth = environment.depth;
+
+  stage = std::chrono::steady_clock::now();
+  if (const int status = solve_mesh(solve, run.meshed.mesh, env, 1.0, run.meshed.mesh.name, &run.hydro); status != 0) {
+    return status;
+  }
+  run.bem_seconds = seconds_since(stage);
+
+  stage = std::chrono::steady_clock::now();
+  motion::AnalysisOptions options;
+  options.rao.omega = solve.omega;
+  options.rao.heading_deg = solve.heading_deg;
+  // Morison drag linearised for a regular wave of 1 m amplitude (per unit amplitude RAOs stay
+  // those of that wave height); no Morison elements: no drag.
+  options.rao.drag = run.motion_model.morison.empty() ? motion::DragLinearisationKind::none : motion::DragLinearisationKind::regular;
+  options.rao.regular_wave_amplitude = 1.0;
+  run.result = motion::analyse(run.motion_model, run.hydro, options);
+  run.motion_seconds = seconds_since(stage);
+
+  stage = std::chrono::steady_clock::now();
+  const std::filesystem::path dir(out);
+  io::write_natural_periods_csv(dir / "natural_periods.csv", run.result.natural_periods, &run.result.natural_periods_lumped);
+  io::write_tether_modes_csv(dir / "tether_modes.csv", run.result.tether_modes);
+  io::write_raos_csv(dir / "raos.csv", run.result.raos);
+  io::write_wamit_raos(dir / (run.meshed.mesh.name + ".4"), run.result.raos);
+  run.write_seconds = seconds_since(stage);
+  print_summary(run);
+  say("wrote natural_periods.csv, tether_modes.csv, raos.csv, " + run.meshed.mesh.name + ".4 in " + dir.string() +
+      " (motion " + fixed(run.motion_seconds, 2) + " s, total " + fixed(seconds_since(start), 1) + " s)");
+  return 0;
+}
+
+/// Reads and analyses; one line and exit 2 for bad input, exit 1 for failures.
+int run_guarded(AnalysisRun& run, const std::string& model_path, const std::string& out, int threads,
+                void (*adjust)(SpaceFrameModel&)) {
+  try {
+    const auto start = std::chrono::steady_clock::now();
+    run.model = io::read_model(model_path);
+    if (adjust) adjust(run.model);
+    run.read_seconds = seconds_since(start);
+    return analyse_model(run, model_path, out, threads);
+  } catch (const InputError& error) {
+    say(error.what());
+    return exit_bad_input;
+  } catch (const std::exception& error) {
+    say(std::string("error: ") + error.what());
+    return exit_failure;
+  }
+}
+
+// ---- demo -------------------------------------------------------------------------------------
+
+/// The demo's coarser panelling of the ISSC TLP, so that it runs in a couple of minutes on two
+/// cores (the model's own 3 m panels give about 5,000 panels). Documented in README.md.
+constexpr int demo_circumferential = 16;
+constexpr double demo_target_length = 5.0;
+constexpr double demo_surface_length = 2.0;
+constexpr double demo_growth = 1.4;
+
+void coarsen_for_demo(SpaceFrameModel& model) {
+  model.panelling.circumferential = demo_circumferential;
+  model.panelling.target_length = demo_target_length;
+  model.panelling.surface_length = demo_surface_length;
+  model.panelling.growth = demo_growth;
+  for (Member& member : model.members) member.panelling = {};
+}
+
+std::optional<std::filesystem::path> find_demo_model(const char* argv0) {
+  namespace fs = std::filesystem;
+  const std::string file = "issc_tlp.yaml";
+  std::vector<fs::path> candidates;
+  if (const char* data = std::getenv("TETHYS_DATA"); data != nullptr && *data != '\0') {
+    candidates.push_back(fs::path(data) / file);
+    candidates.push_back(fs::path(data) / "meshes" / file);
+  }
+  std::error_code ec;
+  if (fs::path exe = fs::read_symlink("/proc/self/exe", ec); !ec) {
+    candidates.push_back(exe.parent_path().parent_path().parent_path() / "meshes" / file);  // build/apps/tethys
+    candidates.push_back(exe.parent_path().parent_path() / "meshes" / file);
+  }
+  if (argv0 != nullptr) {
+    const fs::path exe(argv0);
+    candidates.push_back(exe.parent_path().parent_path().parent_path() / "meshes" / file);
+  }
+#ifdef TETHYS_SOURCE_DIR
+  candidates.push_back(fs::path(TETHYS_SOURCE_DIR) / "meshes" / file);
+#endif
+  for (const fs::path& p : candidates) {
+    if (fs::is_regular_file(p, ec)) return p;
+  }
+  return std::nullopt;
+}
+
+io::Report demo_report(const AnalysisRun& run, const std::string& model_path, double total_seconds) {
+  io::Report report;
+  const SpaceFrameModel& model = run.model;
+  const MeshQuality& q = run.meshed.quality;
+  const bem::Environment& env = run.hydro.environment;
+  report.title = "Tethys demo: " + model.name;
+  report.notes.push_back("Model " + model_path + ", analysed by 'tethys demo' with a coarser panelling than the model's own (" +
+                         std::to_string(demo_circumferential) + " panels around a column, " + general(demo_target_length) +
+                         " m along the members, " + general(demo_surface_length) +
+                         " m at the free surface), irregular-frequency removal on (lid panels).");
+  if (run.motion_model.tethers.empty()) {
+    report.notes.push_back("The model has no tethers (as in WAMIT's ISSC TLP test, with the mass equal to the displacement): "
+                           "the platform floats freely, so surge, sway and yaw have no restoring stiffness and no natural period.");
+  }
+  io::Table summary{"Model", {"quantity", "value"}, {}};
+  auto row = [&](const std::string& a, const std::string& b) { summary.rows.push_back({a, b}); };
+  row("name", model.name);
+  row("members (expanded)", std::to_string(run.meshed.members.size()));
+  row("panels", std::to_string(q.hull_panels) + " hull + " + std::to_string(q.lid_panels) + " lid");
+  row("displaced volume (mesh)", fixed(q.volume_estimates.z(), 1) + " m^3");
+  row("waterplane area", fixed(q.waterplane_area, 1) + " m^2");
+  row("water depth", env.infinite_depth() ? std::string("infinite") : general(env.depth) + " m");
+  row("mass", general(run.motion_model.mass.mass, 6) + " kg");
+  const Vec3& cog = run.motion_model.mass.centre_of_gravity;
+  row("centre of gravity", "(" + general(cog.x()) + ", " + general(cog.y()) + ", " + general(cog.z()) + ") m");
+  row("tethers", std::to_string(run.motion_model.tethers.size()));
+  row("Morison elements", std::to_string(run.motion_model.morison.size()));
+  row("frequencies", std::to_string(run.hydro.frequencies.size()) + " (" + general(2 * pi / run.hydro.frequencies.back().omega) +
+                         " to " + general(2 * pi / run.hydro.frequencies.front().omega) + " s)");
+  std::string headings;
+  for (double h : run.hydro.heading_deg) headings += (headings.empty() ? "" : ", ") + general(h);
+  row("headings", headings + " deg");
+  const motion::Vec6& x = run.result.statics.offset;
+  row("static offset", "surge " + general(x(0)) + " m, heave " + general(x(2)) + " m, pitch " + general(x(4) * 180 / pi) + " deg");
+  report.tables.push_back(summary);
+
+  io::Table periods{"Natural periods", {"mode", "period [s]", "with 1/3 tether mass lumped [s]"}, {}};
+  for (std::size_t dof = 0; dof < 6; ++dof) {
+    const double t = run.result.natural_periods.modes[dof].period;
+    const double tl = run.result.natural_periods_lumped.modes[dof].period;
+    periods.rows.push_back({motion::mode_names[dof], std::isfinite(t) ? fixed(t, 2) : "inf", std::isfinite(tl) ? fixed(tl, 2) : "inf"});
+  }
+  report.tables.push_back(periods);
+
+  const std::size_t h0 = nearest_heading(run.hydro.heading_deg, 0.0);
+  const std::string heading = general(run.hydro.heading_deg.empty() ? 0.0 : run.hydro.heading_deg[h0]);
+  io::PlotSeries a33{"A33", {}, {}}, b33{"B33", {}, {}}, x1{"|X1|", {}, {}}, x3{"|X3|", {}, {}};
+  for (const bem::FrequencyResult& f : run.hydro.frequencies) {
+    const double t = 2 * pi / f.omega;
+    a33.x.push_back(t), a33.y.push_back(f.added_mass(2, 2) / 1e6);
+    b33.x.push_back(t), b33.y.push_back(f.radiation_damping(2, 2) / 1e6);
+    if (h0 < f.excitation_diffraction.size()) {
+      x1.x.push_back(t), x1.y.push_back(std::abs(f.excitation_diffraction[h0](0)) / 1e6);
+      x3.x.push_back(t), x3.y.push_back(std::abs(f.excitation_diffraction[h0](2)) / 1e6);
+    }
+  }
+  report.plots.push_back({"Heave added mass A33", "period [s]", "A33 [10^6 kg]", {a33}});
+  report.plots.push_back({"Heave damping B33", "period [s]", "B33 [10^6 kg/s]", {b33}});
+  report.plots.push_back({"Wave excitation, heading " + heading + " deg", "period [s]", "|X| [MN/m]", {x1, x3}});
+  io::PlotSeries surge{"surge [m/m]", {}, {}}, heave{"heave [m/m]", {}, {}}, pitch{"pitch [deg/m]", {}, {}};
+  const std::size_t r0 = nearest_heading([&] {
+    std::vector<double> hs;
+    for (const motion::HeadingRao& h : run.result.raos.headings) hs.push_back(h.heading_deg);
+    return hs;
+  }(), 0.0);
+  if (r0 < run.result.raos.headings.size()) {
+    const motion::HeadingRao& rao = run.result.raos.headings[r0];
+    for (std::size_t i = 0; i < run.result.raos.omega.size() && i < rao.rao.size(); ++i) {
+      const double t = 2 * pi / run.result.raos.omega[i];
+      surge.x.push_back(t), surge.y.push_back(std::abs(rao.rao[i](0)));
+      heave.x.push_back(t), heave.y.push_back(std::abs(rao.rao[i](2)));
+      pitch.x.push_back(t), pitch.y.push_back(std::abs(rao.rao[i](4)) * 180 / pi);
+    }
+  }
+  report.plots.push_back({"RAO amplitudes, heading " + heading + " deg", "period [s]", "amplitude per unit wave amplitude",
+                          {surge, heave, pitch}});
+
+  io::Table timings{"Run timings", {"stage", "wall time [s]"}, {}};
+  timings.rows.push_back({"read model", fixed(run.read_seconds, 2)});
+  timings.rows.push_back({"mesh", fixed(run.mesh_seconds, 2)});
+  timings.rows.push_back({"BEM (" + std::to_string(run.hydro.frequencies.size()) + " frequencies, with file output)", fixed(run.bem_seconds, 2)});
+  timings.rows.push_back({"motion analysis", fixed(run.motion_seconds, 2)});
+  timings.rows.push_back({"write motion files", fixed(run.write_seconds, 3)});
+  timings.rows.push_back({"total", fixed(total_seconds, 2)});
+  report.trailing_tables.push_back(timings);
+  return report;
+}
+
+}  // namespace
+
+std::string analyse_usage() {
+  return "usage: tethys analyse MODEL.yaml --out DIR [--threads N]\n"
+         "\n"
+         "Meshes the model (with lids), solves the BEM over its solve: frequencies and headings with\n"
+         "irregular-frequency removal (NAME.1/.2/.3/.hst/.nc as 'solve' writes them), then the motions\n"
+         "on its mass properties, tethers and Morison members: static offset, natural periods, Oran's\n"
+         "tether modes and RAOs. Writes natural_periods.csv, tether_modes.csv, raos.csv and NAME.4 in DIR.\n";
+}
+
+std::string demo_usage() {
+  return "usage: tethys demo [--out DIR] [--threads N]\n"
+         "\n"
+         "Runs 'analyse' on the bundled ISSC TLP (meshes/issc_tlp.yaml, found through $TETHYS_DATA or the\n"
+         "source tree) with a coarser panelling, and writes DIR/report.html (default DIR: out/demo).\n";
+}
+
+int run_analyse_command(const std::vector<std::string>& args, const char* /*argv0*/) {
+  Options options;
+  try {
+    options = parse(args, false);
+  } catch (const InputError& error) {
+    say(error.what());
+    return exit_bad_input;
+  }
+  if (options.help) {
+    std::fputs(analyse_usage().c_str(), stdout);
+    return 0;
+  }
+  AnalysisRun run;
+  return run_guarded(run, options.model, options.out, options.threads, nullptr);
+}
+
+int run_demo_command(const std::vector<std::string>& args, const char* argv0) {
+  Options options;
+  try {
+    options = parse(args, true);
+  } catch (const InputError& error) {
+    say(error.what());
+    return exit_bad_input;
+  }
+  if (options.help) {
+    std::fputs(demo_usage().c_str(), stdout);
+    return 0;
+  }
+  if (options.out.empty()) options.out = "out/demo";
+  const std::optional<std::filesystem::path> model = find_demo_model(argv0);
+  if (!model) {
+    say("demo: cannot find meshes/issc_tlp.yaml; set TETHYS_DATA to the source tree (or its meshes/ folder)");
+    return exit_bad_input;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  say("demo: analysing " + model->string() + " (coarser demo panelling) into " + options.out);
+  AnalysisRun run;
+  if (const int status = run_guarded(run, model->string(), options.out, options.threads, coarsen_for_demo); status != 0) {
+    return status;
+  }
+  try {
+    const std::filesystem::path file = std::filesystem::path(options.out) / "report.html";
+    io::write_report_html(file, demo_report(run, model->string(), seconds_since(start)));
+    say("wrote " + file.string() + " (demo total " + fixed(seconds_since(start), 1) + " s)");
+  } catch (const InputError& error) {
+    say(error.what());
+    return exit_bad_input;
+  } catch (const std::exception& error) {
+    say(std::string("error: ") + error.what());
+    return exit_failure;
+  }
+  return 0;
+}
+
+}  // namespace tethys::cli

@@ -1,0 +1,21 @@
+// The solve loop of `tethys solve`, shared with `tethys analyse`: solves every frequency of
+// `options.omega` for `options.heading_deg` on `mesh` and writes, in options.out, NAME.1/.2/.3/.hst,
+// NAME.nc, NAME.health.txt, NAME.run.json and NAME.results.txt as `solve` does (streaming, --resume).
+#pragma once
+
+#include "apps/cli_options.hpp"
+#include "bem/results.hpp"
+#include "mesher/panel_mesh.hpp"
+
+#include <string>
+
+namespace tethys::cli {
+
+/// Returns the exit status (0, 2 bad input, 1 failure, 3 the TETHYS_STOP_AFTER test hook); bad
+/// input and failures are said in one line on standard error. On success, and when
+/// `result_database` is given, it receives the results (without the panel potentials).
+/// options.mesh is only recorded (NAME.run.json); options.lid turns irregular-frequency removal on.
+int solve_mesh(const SolveOptions& options, const PanelMesh& mesh, const bem::Environment& environment, double ulen,
+               const std::string& name, bem::HydroDatabase* result_database = nullptr);
+
+}  // namespace tethys::cli
