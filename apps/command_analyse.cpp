@@ -132,6 +132,12 @@ void print_summary(const AnalysisRun& run) {
       " m, roll " + general(x(3) * 180 / pi) + " deg, pitch " + general(x(4) * 180 / pi) + " deg, yaw " +
       general(x(5) * 180 / pi) + " deg (set-down " + general(r.statics.set_down) + " m)" +
       (r.statics.converged ? "" : "; WARNING: the static offset did not converge"));
+  for (const motion::HeadingRao& h : r.raos.headings) {
+    if (!h.converged) {
+      say("WARNING: the drag linearisation did not converge at heading " + general(h.heading_deg) + " deg (last change " +
+          general(h.change) + ")");
+    }
+  }
   if (r.statics.tethers.empty()) {
     say("no tethers: the platform floats freely (surge, sway and yaw have no stiffness)");
   } else {
@@ -205,6 +211,9 @@ int analyse_model(AnalysisRun& run, const std::string& model_path, const std::st
   // those of that wave height); no Morison elements: no drag.
   options.rao.drag = run.motion_model.morison.empty() ? motion::DragLinearisationKind::none : motion::DragLinearisationKind::regular;
   options.rao.regular_wave_amplitude = 1.0;
+  // 1e-4 on the drag gains rather than the library's 1e-6: RAOs to four digits, and the regular
+  // linearisation (a time average per strip and frequency) is most of the motion stage's time.
+  options.rao.tolerance = 1e-4;
   run.result = motion::analyse(run.motion_model, run.hydro, options);
   run.motion_seconds = seconds_since(stage);
 

@@ -89,7 +89,8 @@ TEST(AnalyseRun, TinyTetheredCylinderEndToEnd) {
 
   // The BEM files as `solve` writes them, and the motion files with the contract headers.
   for (const char* ext : {".1", ".2", ".3", ".hst", ".4"}) {
-    EXPECT_TRUE(fs::exists(out / (std::string("tiny_tlp") + ext))) << ext;
+    const fs::path file = out / ("tiny_tlp" + std::string(ext));
+    EXPECT_TRUE(fs::exists(file)) << file;
   }
   EXPECT_EQ(first_line(out / "natural_periods.csv").rfind("mode,period_s", 0), 0u) << first_line(out / "natural_periods.csv");
   EXPECT_EQ(line_count(out / "natural_periods.csv"), 7u);
