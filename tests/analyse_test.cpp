@@ -142,6 +142,28 @@ TEST(AnalyseRun, BundledCylinderHasNoMass) {
   EXPECT_EQ(run.lines().size(), 1u) << run.error;
 }
 
+// The demo's data folder comes from TETHYS_DATA first: a tiny model standing in for the ISSC TLP
+// runs the whole demo (with the demo's coarse panelling) in a second and writes report.html.
+TEST(AnalyseRun, DemoUsesTethysDataAndWritesTheReport) {
+  const fs::path dir = scratch("demo");
+  fs::create_directories(dir / "data");
+  std::ofstream(dir / "data" / "issc_tlp.yaml") << tiny_tlp_yaml(true);
+  const fs::path out = dir / "out";
+  const auto run = run_binary({"demo", "--out", out.string(), "--threads", "1"}, {"TETHYS_DATA=" + (dir / "data").string()}, 120);
+  ASSERT_TRUE(run.exited()) << run.how() << "\n" << run.error;
+  ASSERT_EQ(run.exit_status, 0) << run.error;
+  EXPECT_NE(run.error.find((dir / "data" / "issc_tlp.yaml").string()), std::string::npos) << run.error;
+  const std::string html = file_bytes(out / "report.html");
+  EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
+  EXPECT_NE(html.find("Natural periods"), std::string::npos);
+  EXPECT_NE(html.find("Run timings"), std::string::npos);
+  std::size_t svgs = 0;
+  for (std::size_t p = html.find("<svg "); p != std::string::npos; p = html.find("<svg ", p + 1)) ++svgs;
+  EXPECT_EQ(svgs, 4u);  // A33, B33, |X1| and |X3|, RAOs
+  EXPECT_TRUE(fs::exists(out / "raos.csv"));
+  fs::remove_all(dir);
+}
+
 TEST(AnalyseReport, WellFormedHtmlWithSvgPlots) {
   tethys::io::Report report;
   report.title = "Test <report> & co";
