@@ -10,6 +10,7 @@
 #include <complex>
 #include <functional>
 #include <numbers>
+#include <ostream>
 
 namespace {
 
@@ -48,6 +49,7 @@ long double principal_value(const std::function<long double(long double)>& g, do
 struct Point {
   double X, Y;
 };
+void PrintTo(const Point& p, std::ostream* os) { *os << "(X " << p.X << ", Y " << p.Y << ")"; }
 
 class DeepWaterIntegralTest : public ::testing::TestWithParam<Point> {};
 
@@ -129,6 +131,9 @@ std::complex<double> john_integral(double K, double h, double R, double z, doubl
 struct DepthCase {
   double K, h, R, z, zeta;
 };
+void PrintTo(const DepthCase& c, std::ostream* os) {
+  *os << "(K " << c.K << ", h " << c.h << ", R " << c.R << ", z " << c.z << ", zeta " << c.zeta << ")";
+}
 class FiniteDepthGreenTest : public ::testing::TestWithParam<DepthCase> {};
 
 // Wave part + 1/r' against the slow John integral: 1e-6 relative to |G|.
