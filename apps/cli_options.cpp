@@ -180,6 +180,10 @@ SolveOptions parse_solve(const std::vector<std::string>& args, std::size_t first
       omega_given = true;
     } else if (flag == "--heading") {
       options.heading_deg = parse_list(value, "--heading");
+      for (const double beta : options.heading_deg) {
+        // Any angle is a direction, but beyond one turn it is a typo (400 for 40), not a choice.
+        if (std::abs(beta) > 360) throw InputError("--heading: " + shown(beta) + " is outside -360..360 degrees");
+      }
     } else if (flag == "--depth") {
       options.depth = parse_depth(value);
     } else if (flag == "--rho") {

@@ -25,7 +25,7 @@ struct SolveOptions {
   std::string mesh;                 ///< --mesh FILE (required)
   std::string out;                  ///< --out DIR (required)
   std::vector<double> omega;        ///< wave frequencies [rad/s], > 0, in the order given
-  std::vector<double> heading_deg{0.0};  ///< wave headings [deg] (direction of propagation)
+  std::vector<double> heading_deg{0.0};  ///< wave headings [deg] (direction of propagation), |β| <= 360
   double depth{std::numeric_limits<double>::infinity()};  ///< water depth [m]; inf = deep water
   double rho{1025.0};               ///< water density [kg/m^3]
   std::optional<double> g;          ///< --g [m/s^2]; unset: the mesh file's GRAV, else 9.80665

@@ -195,6 +195,7 @@ std::vector<BadCase> bad_inputs() {
       {"omega_range_missing_step", {{"m.gdf", good_box}},
        {"solve", "--mesh", "{dir}/m.gdf", "--out", "{dir}/out", "--omega", "0.1:2"}, {"--omega", "FROM:TO:STEP"}},
       {"heading_not_a_number", {{"m.gdf", good_box}}, solve("m.gdf", {"--heading", "north"}), {"--heading", "'north'"}},
+      {"heading_out_of_range", {{"m.gdf", good_box}}, solve("m.gdf", {"--heading", "0,400"}), {"--heading", "400", "-360..360"}},
       {"heading_nan", {{"m.gdf", good_box}}, solve("m.gdf", {"--heading", "0,nan"}), {"--heading", "'nan'"}},
       {"unknown_flag", {{"m.gdf", good_box}}, solve("m.gdf", {"--frequency", "1"}), {"unknown option '--frequency'"}},
       {"flag_typo", {{"m.gdf", good_box}}, solve("m.gdf", {"--headings", "0"}), {"'--headings'", "did you mean '--heading'"}},
