@@ -230,6 +230,14 @@ int solve_mesh(const SolveOptions& options, const PanelMesh& mesh, const bem::En
       } else if (resume.earlier_complete && resume.complete_frequencies == options.omega.size()) {
         say("--resume: all " + counted(options.omega.size(), "frequency", "frequencies") + " of " + name +
             " are already in " + out.string() + "; nothing to solve");
+        if (result_database) {  // what the earlier run solved, for `analyse`
+          result_database->name = name;
+          result_database->environment = environment;
+          result_database->reference_point = solver_options.reference_point;
+          result_database->heading_deg = options.heading_deg;
+          result_database->hydrostatics = solver.hydrostatics();
+          result_database->frequencies = std::move(resume.results);
+        }
         return 0;
       } else {
         say("resuming: " + std::to_string(resume.complete_frequencies) + " of " +

@@ -94,7 +94,17 @@ HealthReport check_health(const FrequencyResult& result, const PanelMesh& mesh, 
                           const Vec3& reference_point, const HealthThresholds& thresholds) {
   HealthReport report;
   report.omega = result.omega;
-  const double length = body_length(mesh);
+  // The solver's potentials live on the hull panels, in mesh order; lid panels only gave
+  // extended-boundary-condition points.
+  PanelMesh hull_only;
+  const bool has_lid = std::any_of(mesh.kind.begin(), mesh.kind.end(), [](PanelKind k) { return k == PanelKind::lid; });
+  if (has_lid) {
+    for (std::size_t i = 0; i < mesh.size(); ++i) {
+      if (mesh.kind[i] != PanelKind::lid) hull_only.add(mesh.panels[i], mesh.member[i], mesh.kind[i]);
+    }
+  }
+  const PanelMesh& hull = has_lid ? hull_only : mesh;
+  const double length = body_length(hull);
   const Mat6 a = scaled(result.added_mass, length);
   const Mat6 b = scaled(result.radiation_damping, length);
   auto fail = [&report](const char* check, const std::string& line) {
@@ -143,10 +153,10 @@ HealthReport check_health(const FrequencyResult& result, const PanelMesh& mesh, 
   }
 
   // Energy balance: the damping equals the power radiated to infinity (deep water Kochin functions).
-  if (environment.infinite_depth() && result.radiation_potential.rows() == static_cast<Eigen::Index>(mesh.size()) &&
+  if (environment.infinite_depth() && result.radiation_potential.rows() == static_cast<Eigen::Index>(hull.size()) &&
       result.radiation_potential.cols() == 6 && result.omega > 0) {
-    const Mat6 far = scaled(far_field_radiation_damping(mesh, result, environment.rho, environment.g, reference_point,
-                                                        kochin_directions(mesh, result.omega * result.omega / environment.g)),
+    const Mat6 far = scaled(far_field_radiation_damping(hull, result, environment.rho, environment.g, reference_point,
+                                                        kochin_directions(hull, result.omega * result.omega / environment.g)),
                             length);
     const double measure = difference(far, b);
     report.energy_difference = std::isfinite(measure) ? measure : INFINITY;

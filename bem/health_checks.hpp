@@ -46,9 +46,10 @@ struct HealthReport {
 };
 
 /// Runs the checks on `result` (solved on `mesh` in `environment`, moments about
-/// `reference_point` [m]). The energy balance uses the deep-water Kochin functions
-/// (far_field_radiation_damping) and is skipped in finite depth. Does not throw for a sound
-/// result; non-finite values are reported as failures.
+/// `reference_point` [m]; lid panels of `mesh` are left out, as the solver leaves them out of the
+/// unknowns). The energy balance uses the deep-water Kochin functions (far_field_radiation_damping)
+/// and is skipped in finite depth. Does not throw for a sound result; non-finite values are
+/// reported as failures.
 [[nodiscard]] HealthReport check_health(const FrequencyResult& result, const PanelMesh& mesh,
                                         const Environment& environment, const Vec3& reference_point,
                                         const HealthThresholds& thresholds = {});

@@ -59,6 +59,20 @@ TEST(HealthChecks, SoundCoarseMeshPassesAtItsDiscretisationError) {
   EXPECT_DOUBLE_EQ(r.omega, 1.2);
 }
 
+// With lid panels in the mesh (irregular-frequency removal) the checks run on the hull panels,
+// which carry the potentials, and the energy balance is still made.
+TEST(HealthChecks, LidPanelsAreLeftOut) {
+  Solved s = solve_hemisphere(1.2);
+  PanelMesh with_lid = s.mesh;
+  with_lid.add(make_panel({Vec3(-0.3, -0.3, 0), Vec3(0.3, -0.3, 0), Vec3(0.3, 0.3, 0), Vec3(-0.3, 0.3, 0)}), MemberId{},
+               PanelKind::lid);
+  const bem::HealthReport plain = bem::check_health(s.result, s.mesh, s.environment, s.reference);
+  const bem::HealthReport lid = bem::check_health(s.result, with_lid, s.environment, s.reference);
+  ASSERT_TRUE(lid.energy_difference.has_value());
+  EXPECT_EQ(*lid.energy_difference, *plain.energy_difference);
+  EXPECT_TRUE(lid.ok());
+}
+
 TEST(HealthChecks, FiniteDepthSkipsTheEnergyBalance) {
   const Solved s = solve_hemisphere(1.2, 3.0);
   const bem::HealthReport r = bem::check_health(s.result, s.mesh, s.environment, s.reference);
