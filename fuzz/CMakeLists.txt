@@ -9,7 +9,9 @@ set(TETHYS_FUZZ_SOURCES ${PROJECT_SOURCE_DIR}/io/mesh_readers.cpp ${PROJECT_SOUR
 foreach(target fuzz_gdf fuzz_nemoh)
   add_executable(${target} ${target}.cpp ${TETHYS_FUZZ_SOURCES})
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
-  target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer -g)
+  # -fno-sanitize-recover: undefined behaviour stops the run, so libFuzzer keeps the input.
+  target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
+                         -fno-omit-frame-pointer -g)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(${target} PRIVATE Eigen3::Eigen assimp::assimp)
 endforeach()

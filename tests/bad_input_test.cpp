@@ -146,6 +146,11 @@ std::vector<BadCase> bad_inputs() {
       {"gdf_npan_zero", {{"m.gdf", gdf("0", box_panels)}}, solve("m.gdf"), {"m.gdf:4:", "NPAN must be a positive"}},
       {"gdf_npan_negative", {{"m.gdf", gdf("-5", box_panels)}}, solve("m.gdf"), {"m.gdf:4:", "NPAN"}},
       {"gdf_npan_overflow", {{"m.gdf", gdf("9000000000000000000", box_panels)}}, solve("m.gdf"), {"m.gdf:", "NPAN"}},
+      // Found by fuzz/fuzz_gdf (scripts/fuzz.sh) in the first reader: 12 * NPAN overflowed (UB).
+      {"gdf_fuzz_npan_int64_max",
+       {{"m.gdf", std::string("box 2 x 2 x 1half box, ISY = 1\n1.0 9.81\n0 1\n9223372036854775807  -1 1 -1\n -2 11 1 0  1 "
+                              "-1 0\x02-1 -1 -1 -0 -1  1 -1 -1  1 -1 0  -1 -1 0\n")}},
+       solve("m.gdf"), {"m.gdf:"}},
       {"gdf_nan_coordinate", {{"m.gdf", gdf("5", with_nan)}}, solve("m.gdf"), {"m.gdf:5:", "panel 1", "non-finite"}},
       {"gdf_inf_coordinate", {{"m.gdf", gdf("5", with_inf)}}, solve("m.gdf"), {"m.gdf:6:", "panel 2", "non-finite"}},
       {"gdf_text_for_number", {{"m.gdf", gdf("5", with_text)}}, solve("m.gdf"), {"m.gdf:8:", "panel 4", "'one'"}},
