@@ -85,14 +85,7 @@ class DeepWaterGreen final : public WaveGreenFunction {
     const DeepWaterIntegral d = deep_water_integral(X, Y);
     const double decay = std::exp(-Y);
     const double j0 = bessel_j0(X), j1 = bessel_j1(X);
-    const double K2 = K_ * K_;
-    WavePart w;
-    w.value = {2 * K_ * d.f, -2 * pi * K_ * decay * j0};
-    w.d_dR = {2 * K2 * d.f_X, 2 * pi * K2 * decay * j1};
-    // ∂/∂z = −K ∂/∂Y on both parts.
-    w.d_dz = {-2 * K2 * d.f_Y, -2 * pi * K2 * decay * j0};
-    w.d_dzeta = w.d_dz;
-    return w;
+    return deep_water_wave_part(K_, d, decay * j0, decay * j1);
   }
   bool has_seabed_image() const override { return false; }
   double wavenumber() const override { return K_; }
@@ -102,6 +95,17 @@ class DeepWaterGreen final : public WaveGreenFunction {
 };
 
 }  // namespace
+
+WavePart deep_water_wave_part(double K, const DeepWaterIntegral& d, double decay_j0, double decay_j1) {
+  const double K2 = K * K;
+  WavePart w;
+  w.value = {2 * K * d.f, -2 * pi * K * decay_j0};
+  w.d_dR = {2 * K2 * d.f_X, 2 * pi * K2 * decay_j1};
+  // ∂/∂z = −K ∂/∂Y on both parts.
+  w.d_dz = {-2 * K2 * d.f_Y, -2 * pi * K2 * decay_j0};
+  w.d_dzeta = w.d_dz;
+  return w;
+}
 
 DeepWaterIntegral deep_water_integral(double X, double Y) {
   DeepWaterIntegral d{};

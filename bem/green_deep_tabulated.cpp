@@ -163,15 +163,8 @@ class TabulatedDeepWaterGreen final : public WaveGreenFunction {
   WavePart evaluate(double R, double z, double zeta) const override {
     const double X = K_ * R, Y = -K_ * (z + zeta);
     const Node n = evaluate_node(X, Y);
-    const double r = std::sqrt(X * X + Y * Y);
-    const double f_Y = -n.f - 1.0 / r;
-    const double K2 = K_ * K_;
-    WavePart w;
-    w.value = {2 * K_ * n.f, -2 * pi * K_ * n.ej0};
-    w.d_dR = {2 * K2 * n.fx, 2 * pi * K2 * n.ej1};
-    w.d_dz = {-2 * K2 * f_Y, -2 * pi * K2 * n.ej0};
-    w.d_dzeta = w.d_dz;
-    return w;
+    const DeepWaterIntegral d{n.f, n.fx, -n.f - 1.0 / std::sqrt(X * X + Y * Y)};
+    return deep_water_wave_part(K_, d, n.ej0, n.ej1);
   }
   bool has_seabed_image() const override { return false; }
   double wavenumber() const override { return K_; }

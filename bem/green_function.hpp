@@ -40,6 +40,10 @@ struct DeepWaterIntegral {
   double f, f_X, f_Y;
 };
 [[nodiscard]] DeepWaterIntegral deep_water_integral(double X, double Y);
+
+/// The dimensional deep-water wave part at K from f and its derivatives and e^{−Y}J0(X),
+/// e^{−Y}J1(X): G = 2K f − 2πiK e^{−Y}J0, ∂/∂R = K ∂/∂X, ∂/∂z = ∂/∂ζ = −K ∂/∂Y.
+[[nodiscard]] WavePart deep_water_wave_part(double K, const DeepWaterIntegral& d, double decay_j0, double decay_j1);
 /// The same from the process-wide tables (bem/green_deep_tabulated.cpp): about 1e-7 accurate and
 /// some 30 times faster; the first call builds the tables (~0.1 s on 2 cores).
 [[nodiscard]] DeepWaterIntegral deep_water_integral_fast(double X, double Y);
