@@ -36,14 +36,10 @@ MeanDrift far_field_mean_drift(const PanelMesh& hull, const FrequencyResult& res
     std::vector<cdouble> phi(n), sigma(n);
     for (std::size_t i = 0; i < n; ++i) {
       const Panel& p = hull.panels[i];
-      cdouble mean_phi = 0, mean_dn = 0;
-      for (const QuadraturePoint& q : quadrature_points(p, 2)) {
-        mean_phi += q.weight * wave.potential(q.point);
-        mean_dn += q.weight * p.normal.cast<cdouble>().dot(wave.velocity(q.point));
-      }
+      const PanelIncident mean = panel_average(wave, p, quadrature_points(p, 2));
       const Eigen::Index ii = static_cast<Eigen::Index>(i);
-      phi[i] = result.diffraction_potential(ii, static_cast<Eigen::Index>(b)) - mean_phi / p.area;
-      sigma[i] = -mean_dn / p.area;
+      phi[i] = result.diffraction_potential(ii, static_cast<Eigen::Index>(b)) - mean.potential;
+      sigma[i] = -mean.normal_velocity;
       if (!motions.empty()) {
         const Vec3 m = (p.centroid - reference_point).cross(p.normal);
         const double nj[6] = {p.normal.x(), p.normal.y(), p.normal.z(), m.x(), m.y(), m.z()};

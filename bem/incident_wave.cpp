@@ -37,4 +37,14 @@ Eigen::Vector3cd IncidentWave::velocity(const Vec3& x) const {
   return {-ik * cos_b_ * Z * e, -ik * sin_b_ * Z * e, k_ * dZ * e};
 }
 
+PanelIncident panel_average(const IncidentWave& wave, const Panel& panel, const std::vector<QuadraturePoint>& points) {
+  std::complex<double> phi = 0, dn = 0;
+  // n·∇φ_I with the real normal first: Eigen's dot() conjugates its first argument.
+  for (const QuadraturePoint& q : points) {
+    phi += q.weight * wave.potential(q.point);
+    dn += q.weight * panel.normal.cast<std::complex<double>>().dot(wave.velocity(q.point));
+  }
+  return {phi / panel.area, dn / panel.area};
+}
+
 }  // namespace tethys::bem

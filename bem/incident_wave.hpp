@@ -6,6 +6,7 @@
 #include "mesher/panel_mesh.hpp"
 
 #include <complex>
+#include <vector>
 
 namespace tethys::bem {
 
@@ -24,5 +25,12 @@ class IncidentWave final {
   // Z(z) and Z'(z)/k, overflow-free for large k h.
   void depth_factors(double z, double& Z, double& dZ) const;
 };
+
+/// Panel averages of φ_I and of n·∇φ_I by the given Gauss points (weights summing to the area).
+struct PanelIncident {
+  std::complex<double> potential, normal_velocity;
+};
+[[nodiscard]] PanelIncident panel_average(const IncidentWave& wave, const Panel& panel,
+                                          const std::vector<QuadraturePoint>& points);
 
 }  // namespace tethys::bem

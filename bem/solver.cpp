@@ -521,13 +521,9 @@ FieldPointResult BemSolver::field_points(const FrequencyResult& result, const st
   for (Eigen::Index i = 0; i < n; ++i) {
     const Panel& p = s.mesh.panels[i];
     for (std::size_t b = 0; b < nh; ++b) {
-      cdouble mean_phi = 0, mean_dn = 0;
-      for (const QuadraturePoint& qp : s.force_points[i]) {
-        mean_phi += qp.weight * waves[b].potential(qp.point);
-        mean_dn += qp.weight * p.normal.cast<cdouble>().dot(waves[b].velocity(qp.point));
-      }
-      phi(i, 6 + b) = result.diffraction_potential(i, static_cast<Eigen::Index>(b)) - mean_phi / p.area;
-      sigma(i, 6 + b) = -mean_dn / p.area;
+      const PanelIncident mean = panel_average(waves[b], p, s.force_points[i]);
+      phi(i, 6 + b) = result.diffraction_potential(i, static_cast<Eigen::Index>(b)) - mean.potential;
+      sigma(i, 6 + b) = -mean.normal_velocity;
     }
   }
   const bool finite = !s.env.infinite_depth();
