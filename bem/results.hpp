@@ -42,6 +42,15 @@ struct FrequencyResult {
   Eigen::MatrixXcd radiation_potential;
   /// Total diffraction potential φ_I + φ_S per unit wave amplitude at the centroids, N × headings.
   Eigen::MatrixXcd diffraction_potential;
+  /// Mean wave drift force per unit wave amplitude squared [N/m², N m/m²] about the reference point,
+  /// per heading, 6 components (those a method does not give are zero: the far field gives surge,
+  /// sway and yaw). `fixed`: body held fixed; `floating`: body moving with its RAOs. Empty vectors:
+  /// not computed in this run.
+  struct MeanDriftSet {
+    std::vector<Vec6> fixed, floating;
+  };
+  MeanDriftSet drift_momentum;  ///< far field, Maruo–Newman momentum (WAMIT NAME.8)
+  MeanDriftSet drift_pressure;  ///< near field, Pinkster pressure integration (WAMIT NAME.9)
   /// Wall-clock seconds of this frequency's solve: influence-matrix assembly, LU factorisations and
   /// back-substitutions, and everything (assembly + LU + right-hand sides + forces).
   double assembly_seconds{0}, factorisation_seconds{0}, total_seconds{0};
