@@ -6,12 +6,14 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace tethys::io {
@@ -49,6 +51,13 @@ std::string hint(const std::string& word, const std::vector<std::string>& candid
   }
   if (best_distance == 0 || best_distance > 2 || 3 * best_distance > std::max<std::size_t>(word.size(), 3)) return "";
   return " (did you mean '" + best + "'?)";
+}
+
+/// Short form of a number for messages ("0.5", "1e+03").
+std::string shown(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
 }
 
 /// Parsing context: the file name for messages.
@@ -97,7 +106,12 @@ class Reader final {
     errno = 0;
     const double value = std::strtod(s.c_str(), &end);
     if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(value) || errno == ERANGE) {
-      fail(node, what + " must be a number (got '" + s + "')");
+      // "2.0 m", "2000mm": a number followed by a unit. Units are implied (SI), never written.
+      const std::size_t rest = s.find_first_not_of(' ', static_cast<std::size_t>(end - s.c_str()));
+      const bool unit_after_number = end != s.c_str() && std::isfinite(value) && rest != std::string::npos &&
+                                     std::isalpha(static_cast<unsigned char>(s[rest]));
+      fail(node, what + " must be a number (got '" + s + "')" +
+                     (unit_after_number ? "; write the number alone: units are SI (m, kg, N, s) and degrees for angles" : ""));
     }
     return value;
   }
@@ -174,7 +188,9 @@ class Reader final {
     m.source = at(node);
     if (node["name"]) m.name = text(node["name"], m.label() + ": name");
     const std::string what = m.label();
-    keys(node, {"id", "name", "joints", "section", "end_offsets", "ends", "kind", "morison", "panelling"}, what);
+    keys(node, {"id", "name", "joints", "section", "end_offsets", "ends", "kind", "morison", "panelling", "segments",
+                "category"},
+         what);
     if (!node["joints"]) fail(node, what + ": needs joints: [a, b]");
     const YAML::Node& j = node["joints"];
     if (!j.IsSequence() || j.size() != 2) fail(j, what + ": joints must be a list of two joint ids [a, b]");
@@ -217,6 +233,12 @@ class Reader final {
       m.morison = coeffs;
     }
     if (node["panelling"]) m.panelling = panelling(node["panelling"], what + " panelling");
+    if (node["segments"]) {
+      const int n = integer(node["segments"], what + ": segments");
+      if (n < 1 || n > 1000) fail(node["segments"], what + ": segments must be 1 to 1000 (got " + std::to_string(n) + ")");
+      m.segments = n;
+    }
+    if (node["category"]) m.category = text(node["category"], what + ": category");
     return m;
   }
 
@@ -273,7 +295,46 @@ class Reader final {
       m.inertia = inertia;
     }
     if (m.radii_of_gyration && m.inertia) fail(node, "mass: give radii_of_gyration or inertia, not both");
+    // The 6x6 rigid-body mass matrix is positive definite exactly when the mass is > 0 and the
+    // inertia about the centre of gravity is (its Schur complement); a zero radius or a
+    // rank-deficient inertia makes it singular, and the equations of motion lose a mode.
+    if (m.radii_of_gyration) {
+      const char* axis[3] = {"roll (x)", "pitch (y)", "yaw (z)"};
+      for (int k = 0; k < 3; ++k) {
+        if (!((*m.radii_of_gyration)[k] > 0)) {
+          fail(node["radii_of_gyration"], std::string("mass.radii_of_gyration: the ") + axis[k] +
+                                              " radius must be > 0 m; 0 makes the mass matrix singular");
+        }
+      }
+    }
+    if (m.inertia) check_inertia(*m.inertia, node["inertia"]);
     return m;
+  }
+
+  /// `inertia` (row-major, about the CoG [kg m^2]) must be symmetric and positive definite.
+  void check_inertia(const std::array<double, 9>& inertia, const YAML::Node& node) const {
+    double scale = 0;
+    for (const double v : inertia) scale = std::max(scale, std::abs(v));
+    for (int i = 0; i < 3; ++i) {
+      for (int j = i + 1; j < 3; ++j) {
+        // 1e-9 of the largest entry: typed values are symmetric to their digits, not to round-off.
+        if (std::abs(inertia[3 * i + j] - inertia[3 * j + i]) > 1e-9 * scale) {
+          fail(node, "mass.inertia must be symmetric (row " + std::to_string(i + 1) + ", column " +
+                         std::to_string(j + 1) + " differs from row " + std::to_string(j + 1) + ", column " +
+                         std::to_string(i + 1) + ")");
+        }
+      }
+    }
+    // Sylvester's criterion: the leading principal minors of a positive definite matrix are > 0.
+    const auto I = [&](int i, int j) { return inertia[3 * i + j]; };
+    const double m1 = I(0, 0), m2 = I(0, 0) * I(1, 1) - I(0, 1) * I(1, 0);
+    const double m3 = I(0, 0) * (I(1, 1) * I(2, 2) - I(1, 2) * I(2, 1)) - I(0, 1) * (I(1, 0) * I(2, 2) - I(1, 2) * I(2, 0)) +
+                      I(0, 2) * (I(1, 0) * I(2, 1) - I(1, 1) * I(2, 0));
+    // Relative to scale^k: a minor 1e-12 of its size is round-off of a singular matrix.
+    if (!(m1 > 1e-12 * scale) || !(m2 > 1e-12 * scale * scale) || !(m3 > 1e-12 * scale * scale * scale)) {
+      fail(node, "mass.inertia is not positive definite (determinant " + shown(m3) +
+                     " kg^3 m^6): the mass matrix would be singular; give the inertia about the centre of gravity");
+    }
   }
 
   Tether tether(const YAML::Node& node) const {
@@ -305,22 +366,76 @@ class Reader final {
         if (!w["from"] || !w["to"] || !w["step"]) fail(w, "solve.omega needs from, to, step [rad/s]");
         const double from = number(w["from"], "solve.omega.from"), to = number(w["to"], "solve.omega.to"),
                      step = number(w["step"], "solve.omega.step");
+        if (!(from > 0)) fail(w["from"], "solve.omega.from: frequencies must be > 0 rad/s (got " + shown(from) + ")");
         if (!(step > 0) || from > to) fail(w, "solve.omega needs from <= to and step > 0");
         const double count = std::floor((to - from) / step + 1e-9) + 1;
         if (count > 100000) fail(w, "solve.omega gives more than 100000 frequencies");
         for (int k = 0; k < static_cast<int>(count); ++k) grid.omega.push_back(from + k * step);
       } else {
         grid.omega = numbers(w, "solve.omega");
+        for (std::size_t k = 0; k < grid.omega.size(); ++k) {
+          if (!(grid.omega[k] > 0)) {
+            fail(w[k], "solve.omega: frequencies must be > 0 rad/s (got " + shown(grid.omega[k]) + ")");
+          }
+        }
       }
     }
-    if (node["headings_deg"]) grid.heading_deg = numbers(node["headings_deg"], "solve.headings_deg");
+    if (const YAML::Node& h = node["headings_deg"]) {
+      grid.heading_deg = numbers(h, "solve.headings_deg");
+      for (std::size_t k = 0; k < grid.heading_deg.size(); ++k) {
+        // As --heading: any angle is a direction, but beyond one turn it is a typo (400 for 40).
+        if (std::abs(grid.heading_deg[k]) > 360) {
+          fail(h[k], "solve.headings_deg: " + shown(grid.heading_deg[k]) + " is outside -360..360 degrees");
+        }
+      }
+    }
     return grid;
+  }
+
+  /// Lowest point [m, global z, z_offset applied] of panelled `member`'s surface: the lower of its
+  /// two end sections (the surface between them is a ruled one, so no lower point lies between).
+  static double lowest_point(const SpaceFrameModel& model, const Member& member) {
+    const Vec3 a = joint_position(model, member.joint_a), b = joint_position(model, member.joint_b);
+    const Section& s = member.section;
+    const std::array<Vec3, 3> frame = member_frame(a, b, s.shape == SectionShape::box ? s.orientation_deg : 0.0);
+    const double down2 = std::abs(frame[1].z()), down3 = std::abs(frame[2].z());  // how far e2, e3 point down
+    double lowest = std::numeric_limits<double>::infinity();
+    for (int end = 0; end < 2; ++end) {
+      const double z = (end == 0 ? a : b).z();
+      double drop = 0;
+      if (s.shape == SectionShape::box) {
+        // A rounded rectangle is the inner rectangle grown by a circle of the bilge radius.
+        const double r = s.bilge_radius;
+        drop = (0.5 * s.width - r) * down2 + (0.5 * s.height - r) * down3 + r * std::hypot(down2, down3);
+      } else {
+        const double d = s.shape == SectionShape::cone && end == 1 ? s.diameter_b : s.diameter;
+        drop = 0.5 * d * std::hypot(down2, down3);
+      }
+      lowest = std::min(lowest, z - drop);
+    }
+    return lowest;
+  }
+
+  /// The sea bed must lie below every panelled member (a body may stand on it: equal is allowed).
+  void check_sea_bed(const YAML::Node& root, const SpaceFrameModel& model) const {
+    if (!model.environment || !std::isfinite(model.environment->depth)) return;
+    const double depth = model.environment->depth;
+    for (const Member& member : model.members) {
+      if (member.kind != MemberKind::panelled) continue;
+      const double lowest = lowest_point(model, member);
+      // 1e-9 of the depth: joints typed to the sea bed's digits stand on it, not below it.
+      if (lowest < -depth * (1 + 1e-9)) {
+        fail(root["environment"]["depth"], "environment.depth " + shown(depth) + " m puts the sea bed above " +
+                                               member.label() + " (line " + std::to_string(member.source.line) +
+                                               "), which reaches z = " + shown(lowest) + " m: the draft exceeds the depth");
+      }
+    }
   }
 
   SpaceFrameModel model(const YAML::Node& root) const {
     if (!root.IsMap()) fail(root, "a model must be a map with joints and members");
     keys(root, {"name", "symmetry", "z_offset", "environment", "reference_point", "panelling", "joints", "members",
-                "mass", "tethers", "solve"},
+                "mass", "tethers", "solve", "load_factors"},
          "the model");
     SpaceFrameModel model;
     model.source_file = file_;
@@ -362,6 +477,22 @@ class Reader final {
       for (const auto& item : t) model.tethers.push_back(tether(item));
     }
     if (root["solve"]) model.solve = solve(root["solve"]);
+    if (const YAML::Node& f = root["load_factors"]) {
+      if (!f.IsMap()) fail(f, "load_factors must be a map {category: factor}");
+      std::vector<std::string> categories;
+      for (const Member& member : model.members) {
+        if (!member.category.empty()) categories.push_back(member.category);
+      }
+      for (const auto& item : f) {
+        const std::string category = text(item.first, "load_factors category");
+        const double factor = number(item.second, "load_factors." + category);
+        if (!(factor >= 0)) fail(item.second, "load_factors." + category + " must be >= 0 (got " + text(item.second, "") + ")");
+        if (std::find(categories.begin(), categories.end(), category) == categories.end()) {
+          fail(item.first, "load_factors: no member has category '" + category + "'" + hint(category, categories));
+        }
+        model.load_factors[category] = factor;
+      }
+    }
     return model;
   }
 
@@ -386,6 +517,11 @@ SpaceFrameModel parse_model(const std::string& text, const std::string& source_n
     throw InputError(source_name + ":" + std::to_string(error.mark.line + 1) + ": " + error.msg);
   }
   validate_model(model);
+  try {
+    reader.check_sea_bed(root, model);
+  } catch (const YAML::Exception& error) {
+    throw InputError(source_name + ":" + std::to_string(error.mark.line + 1) + ": " + error.msg);
+  }
   return model;
 }
 
