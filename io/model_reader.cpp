@@ -435,7 +435,9 @@ class Reader final {
   SpaceFrameModel model(const YAML::Node& root) const {
     if (!root.IsMap()) fail(root, "a model must be a map with joints and members");
     keys(root, {"name", "symmetry", "z_offset", "environment", "reference_point", "panelling", "joints", "members",
-                "mass", "tethers", "solve", "load_factors"},
+                "mass", "tethers", "solve", "load_factors",
+                // Read by io/sea_state_reader (the statistics of the motion stage).
+                "current", "wind", "sea_states", "scatter_diagram", "statistics"},
          "the model");
     SpaceFrameModel model;
     model.source_file = file_;
