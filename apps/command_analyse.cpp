@@ -9,9 +9,12 @@
 #include "io/model_reader.hpp"
 #include "io/motion_writers.hpp"
 #include "io/report_writer.hpp"
+#include "io/sea_state_reader.hpp"
+#include "io/statistics_writers.hpp"
 #include "mesher/errors.hpp"
 #include "mesher/spaceframe_mesher.hpp"
 #include "motion/analysis.hpp"
+#include "motion/sea_state_analysis.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -106,8 +109,40 @@ struct AnalysisRun {
   motion::MotionModel motion_model;
   bem::HydroDatabase hydro;
   motion::AnalysisResult result;
-  double read_seconds{0}, mesh_seconds{0}, bem_seconds{0}, motion_seconds{0}, write_seconds{0};
+  io::StatisticsSections sections;                     ///< sea states, wind, current, statistics points
+  std::vector<motion::SeaStateStatistics> statistics;  ///< one per sea state
+  std::vector<motion::MispositioningRow> mispositioning;
+  double read_seconds{0}, mesh_seconds{0}, bem_seconds{0}, motion_seconds{0}, write_seconds{0}, statistics_seconds{0};
 };
+
+/// The sea-state statistics of the run (motion/sea_state_analysis.hpp) into `dir`: statistics.csv,
+/// statistics.json and tether_mispositioning.csv, with a summary line per sea state.
+void run_statistics(AnalysisRun& run, const motion::AnalysisOptions& options, const std::filesystem::path& dir) {
+  const motion::StatisticsInput& input = run.sections.statistics;
+  if (!input.mispositioning.empty()) {
+    run.mispositioning = motion::mispositioning_tensions(run.motion_model, run.hydro, input.mispositioning, options.statics);
+    io::write_mispositioning_csv(dir / "tether_mispositioning.csv", run.mispositioning);
+  }
+  if (input.sea_states.empty()) return;
+  for (const motion::SeaState& sea : input.sea_states) {
+    run.statistics.push_back(motion::sea_state_statistics(run.motion_model, run.hydro, options, run.result, sea, input));
+    const motion::SeaStateStatistics& s = run.statistics.back();
+    std::string line = "sea state " + sea.name + " (Hs " + general(sea.hs) + " m, Tp " + general(sea.tp) + " s): surge max " +
+                       general(s.rows[0].maximum) + " m";
+    for (const motion::AirGapRow& a : s.air_gaps) line += ", air gap " + a.name + " min " + general(a.minimum_air_gap) + " m";
+    if (!s.tethers.empty()) {
+      double hi = s.tethers.front().maximum, lo = s.tethers.front().minimum;
+      for (const motion::TetherRow& t : s.tethers) hi = std::max(hi, t.maximum), lo = std::min(lo, t.minimum);
+      line += ", tether tension " + general(lo / 1e6) + " to " + general(hi / 1e6) + " MN" + (lo < 0 ? " (SLACK)" : "");
+    }
+    say(line);
+    for (const std::string& note : s.notes) say("note: sea state " + sea.name + ": " + note);
+  }
+  io::write_statistics_csv(dir / "statistics.csv", run.statistics);
+  io::write_statistics_json(dir / "statistics.json", run.statistics);
+  say("wrote statistics.csv, statistics.json (" + std::to_string(run.statistics.size()) + " sea states; drift coefficients: " +
+      run.statistics.front().drift_source + ")");
+}
 
 /// Index of the heading nearest to `deg`.
 std::size_t nearest_heading(const std::vector<double>& headings, double deg) {
@@ -214,6 +249,8 @@ int analyse_model(AnalysisRun& run, const std::string& model_path, const std::st
   // 1e-4 on the drag gains rather than the library's 1e-6: RAOs to four digits, and the regular
   // linearisation (a time average per strip and frequency) is most of the motion stage's time.
   options.rao.tolerance = 1e-4;
+  options.loads.current = run.sections.current;  // current drag in the statics and the drag linearisation
+  options.loads.wind = motion::mean_wind_load(run.sections.statistics.wind, run.motion_model.reference_point);
   run.result = motion::analyse(run.motion_model, run.hydro, options);
   run.motion_seconds = seconds_since(stage);
 
@@ -225,6 +262,9 @@ int analyse_model(AnalysisRun& run, const std::string& model_path, const std::st
   io::write_wamit_raos(dir / (run.meshed.mesh.name + ".4"), run.result.raos);
   run.write_seconds = seconds_since(stage);
   print_summary(run);
+  stage = std::chrono::steady_clock::now();
+  run_statistics(run, options, dir);
+  run.statistics_seconds = seconds_since(stage);
   say("wrote natural_periods.csv, tether_modes.csv, raos.csv, " + run.meshed.mesh.name + ".4 in " + dir.string() +
       " (motion " + fixed(run.motion_seconds, 2) + " s, total " + fixed(seconds_since(start), 1) + " s)");
   return 0;
@@ -236,6 +276,7 @@ int run_guarded(AnalysisRun& run, const std::string& model_path, const std::stri
   try {
     const auto start = std::chrono::steady_clock::now();
     run.model = io::read_model(model_path);
+    run.sections = io::read_statistics_sections(model_path);
     if (adjust) adjust(run.model);
     run.read_seconds = seconds_since(start);
     return analyse_model(run, model_path, out, threads);
@@ -291,6 +332,37 @@ std::optional<std::filesystem::path> find_demo_model(const char* argv0) {
   return std::nullopt;
 }
 
+/// The statistics table (surge, heave, pitch, air gaps, tethers per sea state) and the relative
+/// importance of the surge components against Tp (the first seed's Fig. 3), when there are sea states.
+void add_statistics(const AnalysisRun& run, io::Report& report) {
+  if (run.statistics.empty()) return;
+  io::Table t{"Sea-state statistics (statistics.csv has every response)",
+              {"sea state", "response", "mean", "sigma WF", "MPM WF", "sigma LF", "MPM LF", "max", "min"}, {}};
+  io::PlotSeries wf{"wave frequency", {}, {}}, drift{"slow drift", {}, {}}, gust{"wind gust", {}, {}};
+  for (const motion::SeaStateStatistics& s : run.statistics) {
+    for (const motion::ResponseStatisticsRow& r : s.rows) {
+      const bool shown = r.response == "surge" || r.response == "heave" || r.response == "pitch" ||
+                         r.response.find(":air_gap") != std::string::npos || r.response.find(":tension") != std::string::npos;
+      if (!shown) continue;
+      const bool lf = s.low_frequency_computed;
+      t.rows.push_back({s.sea.name, r.response + " [" + r.unit + "]", general(r.mean), general(r.wave_frequency.sigma),
+                        general(r.wave_frequency.mpm), lf ? general(r.low_frequency.sigma) : "-", lf ? general(r.mpm_low_frequency) : "-",
+                        std::isfinite(r.maximum) ? general(r.maximum) : "-", general(r.minimum)});
+    }
+    const motion::ResponseStatisticsRow& surge = s.rows[0];
+    wf.x.push_back(s.sea.tp), wf.y.push_back(surge.wave_frequency.sigma);
+    drift.x.push_back(s.sea.tp), drift.y.push_back(s.low_frequency_computed ? surge.sigma_slow_drift : NAN);
+    gust.x.push_back(s.sea.tp), gust.y.push_back(s.low_frequency_computed ? surge.sigma_wind_gust : NAN);
+  }
+  report.tables.push_back(t);
+  for (const std::string& note : run.statistics.front().notes) report.notes.push_back("Statistics: " + note + ".");
+  report.notes.push_back("Statistics: the wave crest is the " + run.statistics.front().crest_source +
+                         "; drift coefficients: " + run.statistics.front().drift_source + ".");
+  if (run.statistics.size() > 1) {
+    report.plots.push_back({"Surge response components against peak period", "Tp [s]", "sigma [m]", {wf, drift, gust}});
+  }
+}
+
 io::Report demo_report(const AnalysisRun& run, const std::string& model_path, double total_seconds) {
   io::Report report;
   const SpaceFrameModel& model = run.model;
@@ -334,6 +406,7 @@ io::Report demo_report(const AnalysisRun& run, const std::string& model_path, do
     periods.rows.push_back({motion::mode_names[dof], std::isfinite(t) ? fixed(t, 2) : "inf", std::isfinite(tl) ? fixed(tl, 2) : "inf"});
   }
   report.tables.push_back(periods);
+  add_statistics(run, report);
 
   const std::size_t h0 = nearest_heading(run.hydro.heading_deg, 0.0);
   const std::string heading = general(run.hydro.heading_deg.empty() ? 0.0 : run.hydro.heading_deg[h0]);
@@ -374,6 +447,7 @@ io::Report demo_report(const AnalysisRun& run, const std::string& model_path, do
   timings.rows.push_back({"BEM (" + std::to_string(run.hydro.frequencies.size()) + " frequencies, with file output)", fixed(run.bem_seconds, 2)});
   timings.rows.push_back({"motion analysis", fixed(run.motion_seconds, 2)});
   timings.rows.push_back({"write motion files", fixed(run.write_seconds, 3)});
+  if (!run.statistics.empty()) timings.rows.push_back({"sea-state statistics (" + std::to_string(run.statistics.size()) + ")", fixed(run.statistics_seconds, 2)});
   timings.rows.push_back({"total", fixed(total_seconds, 2)});
   report.trailing_tables.push_back(timings);
   return report;
