@@ -10,6 +10,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -53,6 +54,23 @@ std::string hint(const std::string& word, const std::vector<std::string>& candid
   return " (did you mean '" + best + "'?)";
 }
 
+/// `text` with every byte outside printable ASCII written as \xHH: messages echo what the file
+/// holds, and a binary file must still give one readable line.
+std::string printable(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u < 0x7f) {
+      out += c;
+    } else {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\x%02X", u);
+      out += escaped;
+    }
+  }
+  return out;
+}
+
 /// Short form of a number for messages ("0.5", "1e+03").
 std::string shown(double value) {
   std::ostringstream out;
@@ -76,7 +94,7 @@ class Reader final {
     }
     message += ": ";
     message += what;
-    throw InputError(message);
+    throw InputError(printable(message));
   }
 
   /// `node` must be a map whose keys are all in `allowed`; `what` names it ("member 3").
@@ -85,9 +103,11 @@ class Reader final {
     for (const auto& item : node) {
       const std::string key = item.first.as<std::string>();
       if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+        // With a likely typo the hint says it all; otherwise the list of keys (the line stays short).
+        const std::string close = hint(key, allowed);
         std::string list;
         for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        fail(item.first, "unknown key '" + key + "' in " + what + hint(key, allowed) + "; the keys are " + list);
+        fail(item.first, "unknown key '" + key + "' in " + what + (close.empty() ? "; the keys are " + list : close));
       }
     }
   }
@@ -509,7 +529,7 @@ SpaceFrameModel parse_model(const std::string& text, const std::string& source_n
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& error) {
-    throw InputError(source_name + ":" + std::to_string(error.mark.line + 1) + ": not valid YAML: " + error.msg);
+    throw InputError(printable(source_name + ":" + std::to_string(error.mark.line + 1) + ": not valid YAML: " + error.msg));
   }
   const Reader reader(source_name);
   SpaceFrameModel model;

@@ -1,11 +1,13 @@
-// Bad input through the real program (issue 10): malformed or physically wrong meshes and flags.
+// Bad input through the real program (issue 10): malformed or physically wrong meshes, flags and
+// model files.
 // Every case must end with a non-zero exit status (not a signal, within a time limit), exactly one
 // line on standard error naming the file, line, panel or flag at fault, and no result files that
 // look complete (no NAME.1, or a run record marked incomplete).
 //
 // Adding a case: append a BadCase to bad_inputs() below: the files it needs (written into the
 // case's own directory), the arguments ("{dir}" stands for that directory), and the substrings the
-// line must contain. Model-file (YAML) cases go the same way once `tethys solve MODEL.yaml` exists.
+// line must contain. Model-file (YAML) cases run `tethys analyse` (or `mesh`) on good_model with
+// one thing broken.
 #include "run_binary.hpp"
 
 #include <gtest/gtest.h>
@@ -15,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -119,6 +122,44 @@ std::string shifted_in_y(const std::string& panels, double dy) {
   return out;
 }
 
+// A small model (a column on one tether in 20 m of water) with every section, one line per key
+// so that a message's line number points at one thing. Line numbers are in the comments.
+const std::string good_model =
+    "name: m\n"                                                                 // 1
+    "environment: {depth: 20, rho: 1025, g: 9.80665}\n"                          // 2
+    "joints:\n"                                                                 // 3
+    "  - {id: keel, x: 0, y: 0, z: -1.5}\n"                                      // 4
+    "  - {id: top, x: 0, y: 0, z: 0.5}\n"                                        // 5
+    "members:\n"                                                                // 6
+    "  - id: 1\n"                                                               // 7
+    "    name: column\n"                                                        // 8
+    "    joints: [keel, top]\n"                                                 // 9
+    "    section: {shape: circular, diameter: 2.0}\n"                           // 10
+    "    ends: [closed, open]\n"                                                // 11
+    "    panelling: {circumferential: 8, target_length: 1.0, surface_length: 0.5, growth: 1.3}\n"  // 12
+    "mass:\n"                                                                   // 13
+    "  mass: 3800\n"                                                            // 14
+    "  centre_of_gravity: [0, 0, -0.5]\n"                                       // 15
+    "  radii_of_gyration: [0.8, 0.8, 0.7]\n"                                    // 16
+    "tethers:\n"                                                                // 17
+    "  - {id: T1, top: [0, 0, -1.5], bottom: [0, 0, -20], EA: 1.0e7, pretension: 2526}\n"  // 18
+    "solve:\n"                                                                  // 19
+    "  omega: [1.0]\n"                                                          // 20
+    "  headings_deg: [0]\n";                                                    // 21
+
+/// `text` with the first `from` (which must occur) replaced by `to`.
+std::string edited(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  if (at == std::string::npos) throw std::logic_error("bad_input_test: '" + from + "' is not in the model");
+  return text.replace(at, from.size(), to);
+}
+
+/// good_model with `from` replaced by `to`.
+std::string model_with(const std::string& from, const std::string& to) { return edited(good_model, from, to); }
+
+/// `tethys analyse {dir}/m.yaml --out {dir}/out`.
+std::vector<std::string> analyse() { return {"analyse", "{dir}/m.yaml", "--out", "{dir}/out"}; }
+
 std::vector<BadCase> bad_inputs() {
   std::string garbage;
   for (int k = 0; k < 400; ++k) garbage += static_cast<char>((k * 7919 + 13) % 256);  // bytes 0..255, NULs included
@@ -221,6 +262,108 @@ std::vector<BadCase> bad_inputs() {
       {"out_unwritable", {{"m.gdf", good_box}}, {"solve", "--mesh", "{dir}/m.gdf", "--out", "/proc/tethys_out", "--omega", "1"},
        {"/proc/tethys_out"}},
       {"stop_after_malformed", {{"m.gdf", good_box}}, solve("m.gdf"), {"TETHYS_STOP_AFTER"}},
+      // ----- YAML model files (tethys analyse / mesh) -----
+      {"yaml_syntax_unclosed_brace", {{"m.yaml", model_with("diameter: 2.0}", "diameter: 2.0")}}, analyse(),
+       {"m.yaml:", "not valid YAML"}},
+      {"yaml_syntax_tab_indent", {{"m.yaml", model_with("  mass: 3800", "\tmass: 3800")}}, analyse(),
+       {"m.yaml:14:", "not valid YAML"}},
+      {"yaml_syntax_bad_indent", {{"m.yaml", model_with("    name: column", "      name: column")}}, analyse(),
+       {"m.yaml:8:", "not valid YAML"}},
+      {"yaml_empty_file", {{"m.yaml", ""}}, analyse(), {"m.yaml", "map"}},
+      {"yaml_not_a_map", {{"m.yaml", "just some text\n"}}, analyse(), {"m.yaml:1:", "map"}},
+      {"yaml_binary_garbage", {{"m.yaml", garbage}}, analyse(), {"m.yaml"}},
+      {"yaml_model_missing", {}, analyse(), {"m.yaml"}},
+      {"yaml_missing_joints",
+       {{"m.yaml", model_with("joints:\n  - {id: keel, x: 0, y: 0, z: -1.5}\n  - {id: top, x: 0, y: 0, z: 0.5}\n", "")}},
+       analyse(), {"m.yaml:", "needs a list of joints"}},
+      {"yaml_missing_member_section", {{"m.yaml", model_with("    section: {shape: circular, diameter: 2.0}\n", "")}}, analyse(),
+       {"m.yaml:7:", "member 1 (column)", "needs a section"}},
+      {"yaml_missing_member_joints", {{"m.yaml", model_with("    joints: [keel, top]\n", "")}}, analyse(),
+       {"m.yaml:7:", "member 1 (column)", "joints"}},
+      {"yaml_missing_diameter", {{"m.yaml", model_with("shape: circular, diameter: 2.0", "shape: circular")}}, analyse(),
+       {"m.yaml:10:", "member 1 (column)", "diameter"}},
+      {"yaml_missing_tether_ea", {{"m.yaml", model_with(" EA: 1.0e7,", "")}}, analyse(), {"m.yaml:18:", "tether 'T1'", "EA"}},
+      {"yaml_missing_mass", {{"m.yaml", model_with("mass:\n  mass: 3800\n  centre_of_gravity: [0, 0, -0.5]\n"
+                                                    "  radii_of_gyration: [0.8, 0.8, 0.7]\n", "")}},
+       analyse(), {"m.yaml", "mass"}},
+      {"yaml_wrong_type_diameter", {{"m.yaml", model_with("diameter: 2.0", "diameter: big")}}, analyse(),
+       {"m.yaml:10:", "member 1 (column)", "diameter must be a number (got 'big')"}},
+      {"yaml_wrong_type_joints", {{"m.yaml", model_with("joints: [keel, top]", "joints: keel")}}, analyse(),
+       {"m.yaml:9:", "member 1 (column)", "two joint ids"}},
+      {"yaml_wrong_type_mass_list", {{"m.yaml", model_with("  mass: 3800\n", "  mass: [3800]\n")}}, analyse(),
+       {"m.yaml:14:", "mass.mass", "single value"}},
+      {"yaml_wrong_type_circumferential", {{"m.yaml", model_with("circumferential: 8,", "circumferential: 8.5,")}}, analyse(),
+       {"m.yaml:12:", "circumferential", "whole number"}},
+      {"yaml_wrong_type_omega_text", {{"m.yaml", model_with("omega: [1.0]", "omega: [fast]")}}, analyse(),
+       {"m.yaml:20:", "solve.omega", "'fast'"}},
+      {"yaml_wrong_unit_suffix", {{"m.yaml", model_with("diameter: 2.0", "diameter: 2.0 m")}}, analyse(),
+       {"m.yaml:10:", "'2.0 m'", "write the number alone"}},
+      {"yaml_wrong_unit_millimetres", {{"m.yaml", model_with("z: -1.5}", "z: -1500mm}")}}, analyse(),
+       {"m.yaml:4:", "joint 'keel'", "'-1500mm'", "SI"}},
+      {"yaml_wrong_value_negative_mass", {{"m.yaml", model_with("mass: 3800", "mass: -3800")}}, analyse(),
+       {"m.yaml:14:", "mass.mass must be > 0 kg"}},
+      {"yaml_wrong_value_negative_rho", {{"m.yaml", model_with("rho: 1025", "rho: -1025")}}, analyse(),
+       {"m.yaml", "environment.rho must be > 0"}},
+      {"yaml_wrong_value_morison_cd", {{"m.yaml", model_with("    ends: [closed, open]\n", "    ends: [closed, open]\n    morison: {cd: -0.6}\n")}},
+       analyse(), {"m.yaml:7:", "member 1 (column)", "Morison"}},
+      {"yaml_unknown_top_key_typo", {{"m.yaml", model_with("members:", "memebrs:")}}, analyse(),
+       {"m.yaml:6:", "unknown key 'memebrs'", "did you mean 'members'?"}},
+      {"yaml_unknown_section_key_typo", {{"m.yaml", model_with("diameter: 2.0", "diamter: 2.0")}}, analyse(),
+       {"m.yaml:10:", "'diamter'", "did you mean 'diameter'?"}},
+      {"yaml_unknown_environment_key", {{"m.yaml", model_with("{depth: 20,", "{dept: 20,")}}, analyse(),
+       {"m.yaml:2:", "'dept'", "did you mean 'depth'?"}},
+      {"yaml_unknown_mass_key_us_spelling", {{"m.yaml", model_with("centre_of_gravity", "center_of_gravity")}}, analyse(),
+       {"m.yaml:15:", "'center_of_gravity'", "did you mean 'centre_of_gravity'?"}},
+      {"yaml_unknown_tether_key", {{"m.yaml", model_with("pretension: 2526", "pretention: 2526")}}, analyse(),
+       {"m.yaml:18:", "tether 'T1'", "did you mean 'pretension'?"}},
+      {"yaml_unknown_section_shape", {{"m.yaml", model_with("shape: circular", "shape: cilinder")}}, analyse(),
+       {"m.yaml:10:", "member 1 (column)", "did you mean 'cylinder'?"}},
+      {"yaml_undefined_joint_typo", {{"m.yaml", model_with("joints: [keel, top]", "joints: [keal, top]")}}, analyse(),
+       {"m.yaml:9:", "member 1 (column)", "'keal'", "did you mean 'keel'?"}},
+      {"yaml_duplicate_member_id",
+       {{"m.yaml", model_with("mass:\n", "  - {id: 1, joints: [keel, top], section: {shape: circular, diameter: 1.0}}\nmass:\n")}},
+       analyse(), {"m.yaml:13:", "member 1", "used twice"}},
+      {"yaml_zero_length_member", {{"m.yaml", model_with("joints: [keel, top]", "joints: [keel, keel]")}}, analyse(),
+       {"m.yaml:7:", "member 1 (column)", "zero length"}},
+      {"yaml_heading_out_of_range", {{"m.yaml", model_with("headings_deg: [0]", "headings_deg: [0, 400]")}}, analyse(),
+       {"m.yaml:21:", "headings_deg", "400", "-360..360"}},
+      {"yaml_heading_text", {{"m.yaml", model_with("headings_deg: [0]", "headings_deg: [north]")}}, analyse(),
+       {"m.yaml:21:", "headings_deg", "'north'"}},
+      {"yaml_omega_zero", {{"m.yaml", model_with("omega: [1.0]", "omega: [0, 1.0]")}}, analyse(),
+       {"m.yaml:20:", "solve.omega", "> 0 rad/s"}},
+      {"yaml_omega_range_negative", {{"m.yaml", model_with("omega: [1.0]", "omega: {from: -0.5, to: 1.0, step: 0.5}")}},
+       analyse(), {"m.yaml:20:", "solve.omega.from", "> 0 rad/s"}},
+      {"yaml_omega_range_zero_step", {{"m.yaml", model_with("omega: [1.0]", "omega: {from: 0.5, to: 1.0, step: 0}")}},
+       analyse(), {"m.yaml:20:", "step > 0"}},
+      {"yaml_tether_zero_length", {{"m.yaml", model_with("bottom: [0, 0, -20]", "bottom: [0, 0, -1.5]")}}, analyse(),
+       {"m.yaml:18:", "tether 'T1'", "coincide"}},
+      {"yaml_tether_unstretched_length_zero", {{"m.yaml", model_with("pretension: 2526", "length: 0")}}, analyse(),
+       {"m.yaml:18:", "tether 'T1'", "length must be > 0 m"}},
+      {"yaml_tether_pretension_and_length", {{"m.yaml", model_with("pretension: 2526", "pretension: 2526, length: 18")}},
+       analyse(), {"m.yaml:18:", "tether 'T1'", "exactly one"}},
+      {"yaml_singular_mass_zero_radius", {{"m.yaml", model_with("[0.8, 0.8, 0.7]", "[0.8, 0.8, 0]")}}, analyse(),
+       {"m.yaml:16:", "yaw", "singular"}},
+      {"yaml_singular_mass_inertia",
+       {{"m.yaml", model_with("radii_of_gyration: [0.8, 0.8, 0.7]", "inertia: [[2432, 0, 0], [0, 2432, 0], [0, 0, 0]]")}},
+       analyse(), {"m.yaml:16:", "mass.inertia", "positive definite", "singular"}},
+      {"yaml_singular_mass_inertia_rank_one",
+       {{"m.yaml", model_with("radii_of_gyration: [0.8, 0.8, 0.7]", "inertia: [[1, 1, 1], [1, 1, 1], [1, 1, 1]]")}},
+       analyse(), {"m.yaml:16:", "mass.inertia", "positive definite"}},
+      {"yaml_inertia_not_symmetric",
+       {{"m.yaml", model_with("radii_of_gyration: [0.8, 0.8, 0.7]", "inertia: [[2432, 100, 0], [0, 2432, 0], [0, 0, 1862]]")}},
+       analyse(), {"m.yaml:16:", "mass.inertia must be symmetric"}},
+      {"yaml_depth_less_than_draft", {{"m.yaml", model_with("depth: 20", "depth: 1.0")}}, analyse(),
+       {"m.yaml:2:", "environment.depth 1 m", "member 1 (column)", "z = -1.5 m"}},
+      {"yaml_depth_zero", {{"m.yaml", model_with("depth: 20", "depth: 0")}}, analyse(), {"m.yaml", "environment.depth must be > 0"}},
+      {"yaml_model_above_water", {{"m.yaml", model_with("joints:\n", "z_offset: 5.0\njoints:\n")}}, analyse(),
+       {"m.yaml", "entirely above the water", "z = 3.5 m"}},
+      // A deck box 2 m above the water, apart from the column: it would get no panels.
+      {"yaml_member_above_water_apart",
+       {{"m.yaml", edited(model_with("members:\n", "  - {id: d1, x: 3, y: 0, z: 2}\n  - {id: d2, x: 6, y: 0, z: 2}\nmembers:\n"),
+                          "mass:\n", "  - {id: 2, name: deck, joints: [d1, d2], section: {shape: box, width: 1, height: 1}}\nmass:\n")}},
+       analyse(), {"m.yaml", "member 2 (deck)"}},
+      {"yaml_mesh_command_unknown_key", {{"m.yaml", model_with("members:", "memebrs:")}},
+       {"mesh", "{dir}/m.yaml", "--out", "{dir}/out"}, {"m.yaml:6:", "did you mean 'members'?"}},
   };
 }
 
@@ -267,6 +410,9 @@ TEST_P(BadInput, OneClearLineNonZeroExitNoCompleteResults) {
       EXPECT_NE(lines.front().find(replaced(e, dir.string())), std::string::npos) << "'" << e << "' in " << lines.front();
     }
     // Nothing that looks like a finished result.
+    for (const char* finished : {"natural_periods.csv", "raos.csv", "m.4", "m.gdf", "report.html"}) {
+      EXPECT_FALSE(fs::exists(dir / "out" / finished)) << input.name << ": wrote " << finished;
+    }
     for (const fs::path& out : {dir / "out", dir / "afile" / "out"}) {
       const fs::path record = out / "m.run.json";
       if (!fs::exists(out / "m.1")) continue;
