@@ -55,3 +55,15 @@ solve:
   # for the heave/pitch resonances (2.5-3.5 s) refine to target_length 1.5 m or so.
   omega: {from: 0.2, to: 1.6, step: 0.1}
   headings_deg: [0.0, 22.5, 45.0]
+# Sea states for the statistics (docs/model_schema.md "Sea states and statistics"). Illustrative
+# North Sea conditions, not from the ISSC study; the platform floats freely here (no tethers), so
+# `analyse` gives the first-order statistics and the mean drift, and says that the slow-drift
+# response needs restoring stiffness.
+sea_states:
+  - {name: operating, spectrum: jonswap, hs: 6.0, tp: 10.0, gamma: 3.3, heading_deg: 0, duration_s: 10800}
+  - {name: survival, spectrum: jonswap, hs: 12.0, tp: 14.0, gamma: 3.3, heading_deg: 0, duration_s: 10800}
+  - {name: swell, spectrum: torsethaugen, hs: 4.0, tp: 18.0, heading_deg: 22.5, duration_s: 10800}
+statistics:
+  asymmetry_factor: 1.1           # DNV-OTG-13's range is 1.1-1.2 for the crest
+  points: [{name: deck_corner, point: [43.125, 43.125, 25.0]}]
+  deck_points: [{name: deck_edge, point: [51.56, 0.0, 18.0]}]   # illustrative deck underside 18 m above still water

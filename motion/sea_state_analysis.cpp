@@ -87,9 +87,18 @@ SeaStateStatistics sea_state_statistics(const MotionModel& model, const bem::Hyd
     out.mean_drift = mean_drift_load(drift, headings, spectrum, grid);
     out.mean_wind = mean_wind_load(wind, ref);
     StaticLoads loads = options.loads;
-    loads.mean_drift += out.mean_drift;
-    loads.wind += out.mean_wind;
-    out.statics = solve_static_offset(model, hydro.hydrostatics, env, loads, options.statics);
+    // A platform without horizontal restoring (floating freely) cannot balance a mean horizontal
+    // load: it would drift away. Its statistics are about the analysis' own static position.
+    const Mat6& k0 = base.statics.tangent_stiffness;
+    const bool restrained = k0(0, 0) > 0 && k0(1, 1) > 0 && k0(5, 5) > 0;
+    if (restrained) {
+      loads.mean_drift += out.mean_drift;
+      loads.wind += out.mean_wind;
+      out.statics = solve_static_offset(model, hydro.hydrostatics, env, loads, options.statics);
+    } else {
+      out.statics = base.statics;
+      out.notes.push_back("no restoring stiffness in surge, sway or yaw: the mean drift and wind loads are reported, not balanced");
+    }
     const StaticResult& st = out.statics;
     out.current_load = st.current_load / (loads.load_factor != 0 ? loads.load_factor : 1.0);
     if (!st.converged) out.notes.push_back("the static offset did not converge");
