@@ -26,6 +26,8 @@ std::string shown(double value) {
 const std::vector<std::string> solve_value_flags{"--mesh",    "--out",     "--omega", "--heading",
                                                  "--depth",   "--rho",     "--g",     "--threads",
                                                  "--symmetry", "--ref"};
+/// Flags that choose extra output files, with a value.
+const std::vector<std::string> solve_output_flags{"--vtp-omega"};
 const std::vector<std::string> solve_switch_flags{"--lid", "--resume", "--help"};
 
 const std::vector<std::string> command_words{"solve", "mesh", "analyse", "demo", "help"};
@@ -147,7 +149,8 @@ SolveOptions parse_solve(const std::vector<std::string>& args, std::size_t first
       inline_value = true;
     }
     const bool takes_value =
-        std::find(solve_value_flags.begin(), solve_value_flags.end(), flag) != solve_value_flags.end();
+        std::find(solve_value_flags.begin(), solve_value_flags.end(), flag) != solve_value_flags.end() ||
+        std::find(solve_output_flags.begin(), solve_output_flags.end(), flag) != solve_output_flags.end();
     const bool is_switch =
         std::find(solve_switch_flags.begin(), solve_switch_flags.end(), flag) != solve_switch_flags.end();
     if (!takes_value && !is_switch) {
@@ -155,6 +158,7 @@ SolveOptions parse_solve(const std::vector<std::string>& args, std::size_t first
         throw InputError("unknown option '" + flag + "' (give frequencies with --omega, in rad/s: omega = 2 pi / T)");
       }
       std::vector<std::string> all = solve_value_flags;
+      all.insert(all.end(), solve_output_flags.begin(), solve_output_flags.end());
       all.insert(all.end(), solve_switch_flags.begin(), solve_switch_flags.end());
       throw InputError(with_hint("unknown option '" + flag + "' for solve", flag, all));
     }
@@ -196,6 +200,8 @@ SolveOptions parse_solve(const std::vector<std::string>& args, std::size_t first
       options.symmetry = parse_symmetry(value);
     } else if (flag == "--ref") {
       options.reference_point = parse_point(value);
+    } else if (flag == "--vtp-omega") {
+      options.vtp_omega = value == "first" ? 0.0 : positive(value, "--vtp-omega", " rad/s (or 'first')");
     }
   }
   if (options.mesh.empty()) throw InputError("solve needs --mesh FILE (the panel mesh: .gdf, .dat, .stl, ...)");
@@ -349,6 +355,9 @@ std::string usage(Command topic) {
            "  --symmetry none|x|y|xy planes of symmetry (x: about x = 0, WAMIT ISX; y: about y = 0,\n"
            "                         ISY); checked against the mesh, the full mesh is solved\n"
            "  --lid                  irregular-frequency removal (not yet supported)\n"
+           "  --vtp-omega W|first    write NAME_pressure.vtp for ParaView: member id and panel\n"
+           "                         pressure (magnitude, phase) per mode and heading at the\n"
+           "                         solved frequency nearest W [rad/s] (or the first one)\n"
            "  --resume               continue an interrupted run in DIR: keep its complete\n"
            "                         frequencies, solve the rest (same settings required)\n"
            "\n"

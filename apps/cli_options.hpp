@@ -34,6 +34,9 @@ struct SolveOptions {
   bool resume{false};               ///< --resume: continue the interrupted run in --out
   std::optional<Symmetry> symmetry; ///< --symmetry; unset: none asked for
   std::array<double, 3> reference_point{0.0, 0.0, 0.0};  ///< --ref X,Y,Z [m]
+  /// --vtp-omega W|first: write NAME_pressure.vtp (panel pressures for ParaView) at the solved
+  /// frequency nearest W [rad/s]; 0 stands for `first`, the first frequency; unset: no file.
+  std::optional<double> vtp_omega;
 };
 
 /// What the command line asks for. `topic` is the subcommand whose help was asked

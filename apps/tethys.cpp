@@ -9,6 +9,7 @@
 #include "bem/solver.hpp"
 #include "io/health_report.hpp"
 #include "io/mesh_readers.hpp"
+#include "io/mesh_writers.hpp"
 #include "io/netcdf_writer.hpp"
 #include "io/run_record.hpp"
 #include "io/wamit_writer.hpp"
@@ -134,6 +135,18 @@ std::optional<std::size_t> stop_after() {
     throw InputError(std::string("TETHYS_STOP_AFTER (a test hook) must be a whole number >= 1, got '") + text + "'");
   }
   return static_cast<std::size_t>(value);
+}
+
+/// Index in options.omega of the frequency whose panel pressures --vtp-omega asks for (the nearest
+/// one; 0 stands for the first).
+std::optional<std::size_t> pressure_vtp_index(const cli::SolveOptions& options) {
+  if (!options.vtp_omega || options.omega.empty()) return std::nullopt;
+  if (*options.vtp_omega == 0.0) return 0;
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < options.omega.size(); ++k) {
+    if (std::abs(options.omega[k] - *options.vtp_omega) < std::abs(options.omega[best] - *options.vtp_omega)) best = k;
+  }
+  return best;
 }
 
 std::string planes_name(const bem::SymmetryPlanes& planes) {
@@ -279,12 +292,20 @@ int solve_mesh(const SolveOptions& options, const PanelMesh& mesh, const bem::En
     database.hydrostatics = solver.hydrostatics();
     database.frequencies = std::move(resume.results);  // the frequencies an earlier run solved
     std::size_t health_warnings = 0;
+    const std::optional<std::size_t> vtp_index = pressure_vtp_index(options);
+    if (vtp_index && *vtp_index < done) {
+      say("note: --vtp-omega: omega = " + general(options.omega[*vtp_index]) +
+          " rad/s was solved by the earlier run; its panel pressures are not kept, so no " + name + "_pressure.vtp");
+    }
     for (std::size_t k = done; k < options.omega.size(); ++k) {
       bem::FrequencyResult result = solver.solve(options.omega[k], options.heading_deg);
       writer.write(result);
       const bem::HealthReport report = bem::check_health(result, mesh, environment, solver_options.reference_point, limits);
       health.write(report);
       checkpoint.write(result);
+      if (vtp_index && k == *vtp_index) {
+        io::write_pressure_vtp(mesh, result, options.heading_deg, environment.rho, (out / (name + "_pressure.vtp")).string());
+      }
       result.radiation_potential.resize(0, 0);  // N-sized, not needed for NAME.nc
       result.diffraction_potential.resize(0, 0);
       database.frequencies.push_back(std::move(result));

@@ -8,11 +8,14 @@
 #include <assimp/material.h>
 #include <assimp/scene.h>
 
+#include <complex>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <numbers>
 #include <sstream>
+#include <stdexcept>
 
 namespace tethys::io {
 namespace {
@@ -123,15 +126,18 @@ std::string quality_report(const SpaceFrameMesh& result) {
   return out.str();
 }
 
-void write_vtp(const PanelMesh& mesh, const std::string& path) {
-  File file = open_for_writing(path);
-  std::FILE* f = file.get();
+namespace {
+
+/// The opening of a .vtp file, `field_data` (whole <FieldData> element or ""), and the points and
+/// polygons (one polygon per panel with its own vertices: panels share no points).
+void write_vtp_geometry(std::FILE* f, const std::vector<Panel>& panels, const std::string& field_data = "") {
   std::size_t points = 0;
-  for (const Panel& p : mesh.panels) points += static_cast<std::size_t>(p.vertex_count);
+  for (const Panel& p : panels) points += static_cast<std::size_t>(p.vertex_count);
   std::fprintf(f, "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n");
-  std::fprintf(f, "  <PolyData>\n    <Piece NumberOfPoints=\"%zu\" NumberOfPolys=\"%zu\">\n", points, mesh.size());
+  std::fprintf(f, "  <PolyData>\n%s    <Piece NumberOfPoints=\"%zu\" NumberOfPolys=\"%zu\">\n", field_data.c_str(), points,
+               panels.size());
   std::fprintf(f, "      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n");
-  for (const Panel& p : mesh.panels) {
+  for (const Panel& p : panels) {
     for (int k = 0; k < p.vertex_count; ++k) {
       std::fprintf(f, "          %.9g %.9g %.9g\n", p.vertices[k].x(), p.vertices[k].y(), p.vertices[k].z());
     }
@@ -139,18 +145,41 @@ void write_vtp(const PanelMesh& mesh, const std::string& path) {
   std::fprintf(f, "        </DataArray>\n      </Points>\n      <Polys>\n");
   std::fprintf(f, "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n");
   std::size_t next = 0;
-  for (const Panel& p : mesh.panels) {
+  for (const Panel& p : panels) {
     std::fprintf(f, "         ");
     for (int k = 0; k < p.vertex_count; ++k) std::fprintf(f, " %zu", next++);
     std::fprintf(f, "\n");
   }
   std::fprintf(f, "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n");
   next = 0;
-  for (const Panel& p : mesh.panels) {
+  for (const Panel& p : panels) {
     next += static_cast<std::size_t>(p.vertex_count);
     std::fprintf(f, "          %zu\n", next);
   }
-  std::fprintf(f, "        </DataArray>\n      </Polys>\n      <CellData Scalars=\"member\">\n");
+  std::fprintf(f, "        </DataArray>\n      </Polys>\n");
+}
+
+/// One Float64 cell-data array, a value per line.
+void write_cell_array(std::FILE* f, const std::string& name, const std::vector<double>& values) {
+  std::fprintf(f, "        <DataArray type=\"Float64\" Name=\"%s\" format=\"ascii\">\n", name.c_str());
+  for (const double v : values) std::fprintf(f, "          %.9g\n", v);
+  std::fprintf(f, "        </DataArray>\n");
+}
+
+/// "22.5" for 22.5, "0" for 0, "-45" for -45: a heading in an array name.
+std::string heading_label(double deg) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%g", deg);
+  return buffer;
+}
+
+}  // namespace
+
+void write_vtp(const PanelMesh& mesh, const std::string& path) {
+  File file = open_for_writing(path);
+  std::FILE* f = file.get();
+  write_vtp_geometry(f, mesh.panels);
+  std::fprintf(f, "      <CellData Scalars=\"member\">\n");
   std::fprintf(f, "        <DataArray type=\"Int32\" Name=\"member\" format=\"ascii\">\n");
   for (const MemberId id : mesh.member) std::fprintf(f, "          %d\n", id.value);
   std::fprintf(f, "        </DataArray>\n        <DataArray type=\"Int32\" Name=\"kind\" format=\"ascii\">\n");
@@ -160,6 +189,66 @@ void write_vtp(const PanelMesh& mesh, const std::string& path) {
   std::fprintf(f, "        </DataArray>\n        <DataArray type=\"Float64\" Name=\"normal\" NumberOfComponents=\"3\" format=\"ascii\">\n");
   for (const Panel& p : mesh.panels) std::fprintf(f, "          %.9g %.9g %.9g\n", p.normal.x(), p.normal.y(), p.normal.z());
   std::fprintf(f, "        </DataArray>\n      </CellData>\n    </Piece>\n  </PolyData>\n</VTKFile>\n");
+  finish(f, path);
+}
+
+void write_pressure_vtp(const PanelMesh& mesh, const bem::FrequencyResult& result, const std::vector<double>& heading_deg,
+                        double rho, const std::string& path) {
+  std::vector<Panel> hull;
+  std::vector<int> member;
+  for (std::size_t i = 0; i < mesh.size(); ++i) {
+    if (mesh.kind[i] == PanelKind::lid) continue;
+    hull.push_back(mesh.panels[i]);
+    member.push_back(mesh.member[i].value);
+  }
+  const auto n = static_cast<Eigen::Index>(hull.size());
+  if (result.radiation_potential.rows() != n || result.radiation_potential.cols() != 6 ||
+      result.diffraction_potential.rows() != n ||
+      result.diffraction_potential.cols() != static_cast<Eigen::Index>(heading_deg.size())) {
+    throw std::invalid_argument("write_pressure_vtp: the result's potentials (" + std::to_string(result.radiation_potential.rows()) +
+                                " panels) do not match the " + std::to_string(hull.size()) + " hull panels and " +
+                                std::to_string(heading_deg.size()) + " headings");
+  }
+  const double omega = result.omega;
+  // e^{iωt}: p = −ρ ∂Φ/∂t = −iωρφ. A mode moving with amplitude ξ has velocity iωξ, so the
+  // radiation pressure per unit motion amplitude is −iωρ·iω φ_j = ω²ρ φ_j.
+  const std::complex<double> radiation_factor(omega * omega * rho, 0.0), diffraction_factor(0.0, -omega * rho);
+  constexpr double degrees = 180.0 / std::numbers::pi;
+  auto write_pair = [&](std::FILE* f, const std::string& name, const Eigen::VectorXcd& potential, std::complex<double> factor) {
+    std::vector<double> magnitude(hull.size()), phase(hull.size());
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const std::complex<double> p = factor * potential(i);
+      magnitude[static_cast<std::size_t>(i)] = std::abs(p);
+      phase[static_cast<std::size_t>(i)] = std::arg(p) * degrees;
+    }
+    write_cell_array(f, name + "_abs", magnitude);
+    write_cell_array(f, name + "_phase", phase);
+  };
+  static const char* mode_names[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+
+  File file = open_for_writing(path);
+  std::FILE* f = file.get();
+  char field_data[256];
+  std::snprintf(field_data, sizeof field_data,
+                "    <FieldData>\n      <DataArray type=\"Float64\" Name=\"omega\" NumberOfTuples=\"1\" format=\"ascii\">\n"
+                "        %.17g\n      </DataArray>\n    </FieldData>\n",
+                omega);
+  write_vtp_geometry(f, hull, field_data);
+  std::fprintf(f, "      <CellData Scalars=\"member\">\n");
+  std::fprintf(f, "        <DataArray type=\"Int32\" Name=\"member\" format=\"ascii\">\n");
+  for (const int id : member) std::fprintf(f, "          %d\n", id);
+  std::fprintf(f, "        </DataArray>\n");
+  std::vector<double> area;
+  for (const Panel& p : hull) area.push_back(p.area);
+  write_cell_array(f, "area", area);
+  for (int j = 0; j < 6; ++j) {
+    write_pair(f, std::string("radiation_pressure_") + mode_names[j], result.radiation_potential.col(j), radiation_factor);
+  }
+  for (std::size_t b = 0; b < heading_deg.size(); ++b) {
+    write_pair(f, "diffraction_pressure_" + heading_label(heading_deg[b]) + "deg",
+               result.diffraction_potential.col(static_cast<Eigen::Index>(b)), diffraction_factor);
+  }
+  std::fprintf(f, "      </CellData>\n    </Piece>\n  </PolyData>\n</VTKFile>\n");
   finish(f, path);
 }
 

@@ -3,9 +3,11 @@
 // docs/file_formats.md ("Mesher outputs"). Every failure throws InputError naming the file.
 #pragma once
 
+#include "bem/results.hpp"
 #include "mesher/spaceframe_mesher.hpp"
 
 #include <string>
+#include <vector>
 
 namespace tethys::io {
 
@@ -25,6 +27,19 @@ void write_members_csv(const std::vector<MemberTableRow>& members, const std::st
 /// VTK XML PolyData (.vtp, ASCII): the panels as polygons with cell data `member` (Int32),
 /// `kind` (Int32: 0 hull, 1 lid), `area` [m^2] and `normal`.
 void write_vtp(const PanelMesh& mesh, const std::string& path);
+
+/// VTK XML PolyData (.vtp, ASCII) of the hull panels of `mesh` (lid panels left out: the solver's
+/// potentials live on the hull, in mesh order) with the panel pressures of one frequency for
+/// ParaView. Cell data: `member` (Int32), `area` [m^2]; for each rigid-body mode j = 1..6
+/// (surge..yaw) `radiation_pressure_abs_<mode>` and `radiation_pressure_phase_<mode>`: the
+/// pressure per unit motion amplitude [Pa/m, Pa/rad], p = −iωρ (iω φ_j) = ω²ρ φ_j with φ_j per
+/// unit velocity; for each heading β `diffraction_pressure_abs_<β>deg` and `..._phase_<β>deg`: the
+/// pressure of the fixed body in a wave of unit amplitude [Pa/m], p = −iωρ (φ_I + φ_S). Phases in
+/// degrees in [−180, 180], e^{iωt} convention (WAMIT's). Field data `omega` [rad/s]. Throws
+/// InputError naming the file when it cannot be written, std::invalid_argument when `result` holds
+/// no potentials or does not match the mesh or the headings.
+void write_pressure_vtp(const PanelMesh& mesh, const bem::FrequencyResult& result, const std::vector<double>& heading_deg,
+                        double rho, const std::string& path);
 
 /// STL, OBJ or PLY through assimp (`format` "stl", "obj" or "ply"), quads split into triangles,
 /// hull and lid panels alike, counter-clockwise seen from the fluid.
