@@ -138,10 +138,15 @@ std::string plot_svg(const Plot& plot, int width, int height) {
     if (!path.empty()) {
       svg << "<path d=\"" << path.substr(1) << "\" fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"1.8\"/>\n";
     }
+    // A series without a single finite point (a response not computed) is said so in the legend,
+    // in grey with "(n/a)" (the legend column holds about 17 characters), rather than listed as if
+    // its curve were hidden somewhere in the plot.
+    const bool drawn = !path.empty();
     const double ly = top + 14 + 18.0 * static_cast<double>(k);
     svg << "<line x1=\"" << px(left + w + 10) << "\" y1=\"" << px(ly - 4) << "\" x2=\"" << px(left + w + 30) << "\" y2=\""
-        << px(ly - 4) << "\" stroke=\"" << colour << "\" stroke-width=\"2\"/>\n<text x=\"" << px(left + w + 35)
-        << "\" y=\"" << px(ly) << "\">" << escape_html(s.name) << "</text>\n";
+        << px(ly - 4) << "\" stroke=\"" << (drawn ? colour : "#bbb") << "\" stroke-width=\"2\""
+        << (drawn ? "" : " stroke-dasharray=\"3,3\"") << "/>\n<text x=\"" << px(left + w + 35) << "\" y=\"" << px(ly) << "\""
+        << (drawn ? "" : " fill=\"#888\"") << ">" << escape_html(s.name) << (drawn ? "" : " (n/a)") << "</text>\n";
   }
   svg << "</svg>\n";
   return svg.str();
