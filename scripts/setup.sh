@@ -6,7 +6,8 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-"$here/build"}
 packages=(build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev libopenblas-dev liblapacke-dev
           libcgal-dev libassimp-dev libembree-dev libnetcdf-dev libnetcdf-c++4-dev
-          libgtest-dev libgmock-dev libbenchmark-dev python3-xarray python3-netcdf4)
+          libgtest-dev libgmock-dev libbenchmark-dev python3-xarray python3-netcdf4
+          python3-dev python3-numpy pybind11-dev)  # the last three: the optional Python module (python/)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
