@@ -25,7 +25,8 @@ std::string shown(double value) {
 /// Flags of `tethys solve` that take a value, and those that do not.
 const std::vector<std::string> solve_value_flags{"--mesh",    "--out",     "--omega", "--heading",
                                                  "--depth",   "--rho",     "--g",     "--threads",
-                                                 "--symmetry", "--ref"};
+                                                 "--symmetry", "--ref",   "--cog",   "--gyration",
+                                                 "--field-points"};
 /// Flags that choose extra output files, with a value.
 const std::vector<std::string> solve_output_flags{"--vtp-omega"};
 const std::vector<std::string> solve_switch_flags{"--lid", "--resume", "--help"};
@@ -107,10 +108,10 @@ Symmetry parse_symmetry(const std::string& text) {
   throw InputError("--symmetry: '" + text + "' is not one of none, x, y, xy");
 }
 
-std::array<double, 3> parse_point(const std::string& text) {
-  const std::vector<double> values = parse_list(text, "--ref");
+std::array<double, 3> parse_point(const std::string& text, const std::string& flag = "--ref") {
+  const std::vector<double> values = parse_list(text, flag);
   if (values.size() != 3) {
-    throw InputError("--ref needs X,Y,Z (3 numbers in m, got " + std::to_string(values.size()) + ")");
+    throw InputError(flag + " needs X,Y,Z (3 numbers in m, got " + std::to_string(values.size()) + ")");
   }
   return {values[0], values[1], values[2]};
 }
@@ -200,10 +201,20 @@ SolveOptions parse_solve(const std::vector<std::string>& args, std::size_t first
       options.symmetry = parse_symmetry(value);
     } else if (flag == "--ref") {
       options.reference_point = parse_point(value);
+    } else if (flag == "--cog") {
+      options.cog = parse_point(value, "--cog");
+    } else if (flag == "--gyration") {
+      options.gyration = parse_point(value, "--gyration");
+      for (double r : *options.gyration) {
+        if (r < 0) throw InputError("--gyration: radii of gyration must be >= 0 m (got " + shown(r) + ")");
+      }
+    } else if (flag == "--field-points") {
+      options.field_points = value;
     } else if (flag == "--vtp-omega") {
       options.vtp_omega = value == "first" ? 0.0 : positive(value, "--vtp-omega", " rad/s (or 'first')");
     }
   }
+  if (options.gyration && !options.cog) throw InputError("--gyration needs --cog (the body's centre of gravity)");
   if (options.mesh.empty()) throw InputError("solve needs --mesh FILE (the panel mesh: .gdf, .dat, .stl, ...)");
   if (options.out.empty()) throw InputError("solve needs --out DIR (where the WAMIT files go)");
   if (!omega_given) options.omega = parse_omega(default_omega);
@@ -337,8 +348,9 @@ std::string usage(Command topic) {
            "\n"
            "Solves the radiation and diffraction problems of a panel mesh and writes, in DIR,\n"
            "NAME.1 (added mass, damping), NAME.2 (Haskind excitation), NAME.3 (diffraction\n"
-           "excitation) and NAME.hst (hydrostatics) in WAMIT's non-dimensional form (ULEN from\n"
-           "the mesh file). Each period is written as soon as it is solved.\n"
+           "excitation), NAME.hst (hydrostatics), NAME.8 and NAME.9 (mean drift: momentum and\n"
+           "pressure) in WAMIT's non-dimensional form (ULEN from the mesh file). Each period is\n"
+           "written as soon as it is solved.\n"
            "\n"
            "  --mesh FILE            panel mesh: .gdf (WAMIT), .dat (NEMOH), .stl/.obj/.ply\n"
            "  --out DIR              output directory (created if needed)\n"
@@ -355,6 +367,12 @@ std::string usage(Command topic) {
            "  --symmetry none|x|y|xy planes of symmetry (x: about x = 0, WAMIT ISX; y: about y = 0,\n"
            "                         ISY); checked against the mesh, the full mesh is solved\n"
            "  --lid                  irregular-frequency removal (not yet supported)\n"
+           "  --cog X,Y,Z            centre of gravity [m] of the freely floating body (mass = rho V):\n"
+           "                         with it the mean drift and field points are also written for\n"
+           "                         the body moving with its RAOs\n"
+           "  --gyration RX,RY,RZ    its radii of gyration about the CoG [m] (default 0,0,0)\n"
+           "  --field-points FILE    CSV x,y,z per line after a header: elevation at z = 0 points\n"
+           "                         (NAME.6p), pressure and velocity below (NAME.5p)\n"
            "  --vtp-omega W|first    write NAME_pressure.vtp for ParaView: member id and panel\n"
            "                         pressure (magnitude, phase) per mode and heading at the\n"
            "                         solved frequency nearest W [rad/s] (or the first one)\n"

@@ -34,6 +34,11 @@ struct SolveOptions {
   bool resume{false};               ///< --resume: continue the interrupted run in --out
   std::optional<Symmetry> symmetry; ///< --symmetry; unset: none asked for
   std::array<double, 3> reference_point{0.0, 0.0, 0.0};  ///< --ref X,Y,Z [m]
+  /// --cog X,Y,Z [m]: the freely floating body is the hydrostatic-equilibrium one (mass ρV) with
+  /// this centre of gravity; unset: drift and field points of the fixed body only.
+  std::optional<std::array<double, 3>> cog;
+  std::optional<std::array<double, 3>> gyration;  ///< --gyration RX,RY,RZ about the CoG [m]; unset: 0
+  std::string field_points;                      ///< --field-points FILE.csv; empty: none
   /// --vtp-omega W|first: write NAME_pressure.vtp (panel pressures for ParaView) at the solved
   /// frequency nearest W [rad/s]; 0 stands for `first`, the first frequency; unset: no file.
   std::optional<double> vtp_omega;

@@ -3,6 +3,7 @@
 #include "apps/cli_options.hpp"
 #include "apps/command_analyse.hpp"
 #include "apps/command_mesh.hpp"
+#include "apps/second_order_outputs.hpp"
 #include "apps/solve_mesh.hpp"
 
 #include "bem/health_checks.hpp"
@@ -269,6 +270,7 @@ int solve_mesh(const SolveOptions& options, const PanelMesh& mesh, const bem::En
     const bem::HealthThresholds limits;
     io::HealthReportWriter health(out, name, limits, !append);
     io::ResultCheckpoint checkpoint(out, name, !append);
+    SecondOrderOutputs second_order(options, mesh, environment, solver.hydrostatics());  // drift, field points
 
     // Only now that every input and the output directory are known good, so that bad input gives
     // exactly one line on standard error.
@@ -300,6 +302,7 @@ int solve_mesh(const SolveOptions& options, const PanelMesh& mesh, const bem::En
     for (std::size_t k = done; k < options.omega.size(); ++k) {
       bem::FrequencyResult result = solver.solve(options.omega[k], options.heading_deg);
       writer.write(result);
+      second_order.at_frequency(result, solver, writer);
       const bem::HealthReport report = bem::check_health(result, mesh, environment, solver_options.reference_point, limits);
       health.write(report);
       checkpoint.write(result);
@@ -327,6 +330,8 @@ int solve_mesh(const SolveOptions& options, const PanelMesh& mesh, const bem::En
       }
     }
     progress = nullptr;
+    say(second_order.describe());
+    if (const auto damping = second_order.finish(database.frequencies, out, name)) say("wrote " + damping->string());
     const std::filesystem::path netcdf = std::filesystem::path(options.out) / (name + ".nc");
     io::write_netcdf(netcdf, database);
     health.finish();

@@ -50,10 +50,12 @@ MeanDrift far_field_mean_drift(const PanelMesh& hull, const FrequencyResult& res
         }
       }
     }
-    double fx = 0, fy = 0;
-    for (int t = 0; t < n_theta; ++t) {
-      const double theta = 2 * pi * t / n_theta, c = std::cos(theta), s = std::sin(theta);
-      cdouble H = 0;
+    double fx = 0, fy = 0, mz = 0;
+    cdouble dH_beta = 0;  // H'(β), for the incident-wave term of the yaw moment
+    for (int t = 0; t <= n_theta; ++t) {
+      // t = n_theta: the heading itself, for H'(β) only.
+      const double theta = t < n_theta ? 2 * pi * t / n_theta : beta, c = std::cos(theta), s = std::sin(theta);
+      cdouble H = 0, dH = 0;
       for (std::size_t i = 0; i < n; ++i) {
         const Panel& p = hull.panels[i];
         for (const QuadraturePoint& q : quadrature_points(p, 2)) {
@@ -63,15 +65,30 @@ MeanDrift far_field_mean_drift(const PanelMesh& hull, const FrequencyResult& res
           const cdouble E = (up + down) * phase;
           const cdouble dE = (cdouble(0, k * (p.normal.x() * c + p.normal.y() * s)) * (up + down) + k * p.normal.z() * (up - down)) * phase;
           H += q.weight * (phi[i] * dE - sigma[i] * E);
+          // dH/dθ: ∂/∂θ of the phase is ik(−ξ sin θ + η cos θ); ∂(n·∇E)/∂θ adds ik(−n_x sin θ + n_y cos θ).
+          const cdouble d_phase(0, k * (-q.point.x() * s + q.point.y() * c));
+          const cdouble d_dE = dE * d_phase + cdouble(0, k * (-p.normal.x() * s + p.normal.y() * c)) * (up + down) * phase;
+          dH += q.weight * (phi[i] * d_dE - sigma[i] * E * d_phase);
         }
+      }
+      if (t == n_theta) {
+        dH_beta = dH;
+        break;
       }
       const double a_sq = std::norm(amplitude * H);
       fx += a_sq * (std::cos(beta) - c);
       fy += a_sq * (std::sin(beta) - s);
+      mz += (amplitude * dH * std::conj(amplitude * H)).imag();
     }
-    const double scale = 0.5 * env.rho * env.g * cg_over_c * (2 * pi / n_theta);  // ½ ρ g (c_g/c) dθ
-    out.surge.push_back(scale * fx);
-    out.sway.push_back(scale * fy);
+    const double dtheta = 2 * pi / n_theta;
+    const double scale = 0.5 * env.rho * env.g * cg_over_c * dtheta;  // ½ ρ g (c_g/c) dθ
+    const double surge = scale * fx, sway = scale * fy;
+    // Newman (1967) yaw moment about the origin (drift.hpp), then about the reference point.
+    const double yaw_origin = -0.5 * env.rho * (env.g / (k * k)) * cg_over_c *
+                              (-k * mz * dtheta + 2 * std::sqrt(2 * pi * k) * (std::polar(1.0, pi / 4) * amplitude * dH_beta).real());
+    out.surge.push_back(surge);
+    out.sway.push_back(sway);
+    out.yaw.push_back(yaw_origin - reference_point.x() * sway + reference_point.y() * surge);
   }
   return out;
 }

@@ -10,9 +10,10 @@
 
 namespace tethys::bem {
 
-/// Mean drift force per unit incident amplitude squared [N/m²], surge and sway, for each heading.
+/// Mean drift per unit incident amplitude squared, for each heading: surge and sway force [N/m²],
+/// yaw moment about the reference point [N m/m²].
 struct MeanDrift {
-  std::vector<double> surge, sway;
+  std::vector<double> surge, sway, yaw;
 };
 
 /// Far-field mean drift (Maruo's formula). With the outgoing elevation η_d ~ a(θ) e^{−ikR}/√R,
@@ -20,6 +21,10 @@ struct MeanDrift {
 /// (the wave momentum flux is the energy flux over the phase speed c; the extinguished incident
 /// momentum equals the total outgoing power by energy conservation, so the formula holds for a
 /// fixed body, and for a freely floating body without external damping). Likewise F̄_y with sin.
+/// Yaw (Newman 1967, from the angular-momentum flux through a far vertical cylinder, on which the
+/// pressure has no moment), about the origin:
+///   M̄_z = −½ρ (g/k²)(c_g/c) [ −k ∫ Im{a'(θ) a*(θ)} dθ + 2 √(2πk) Re{e^{iπ/4} a'(β)} ],
+/// then moved to the reference point (M̄_z − x_r F̄_y + y_r F̄_x); derivation in docs/theory.md §10.
 /// `motions`: the body's complex motion amplitudes per heading (RAOs about the solver's reference
 /// point, rotations in rad/m) — empty for the body held fixed. Finite depth uses the propagating
 /// mode's far field, deep water e^{kz}.

@@ -501,13 +501,23 @@ FieldPointResult BemSolver::field_points(const FrequencyResult& result, const st
     }
     if (solid_angle < -2 * pi) throw InputError("field point " + std::to_string(q + 1) + " is inside the body");
   }
+  // Velocity by differences of the representation (step 1e-3 of the distance to the nearest
+  // centroid, at least half a panel: the field is smooth there; truncation ~1e-6 relative); one-sided
+  // in z at the free surface and the sea bed, where the kernel is not defined beyond.
+  std::vector<double> step(points.size());
+  for (std::size_t q = 0; q < points.size(); ++q) {
+    double d = std::numeric_limits<double>::infinity();
+    for (const Panel& p : s.mesh.panels) d = std::min(d, (points[q] - p.centroid).norm());
+    step[q] = 1e-3 * d;
+  }
   // The kernel's tables must cover the distances from the field points to the panels too.
   GreenExtent extent = s.extent;
   for (const Vec3& x : points) {
     for (const Panel& p : s.mesh.panels) {
-      extent.max_horizontal_distance = std::max(extent.max_horizontal_distance, (x - p.centroid).head<2>().norm() + p.diameter);
+      extent.max_horizontal_distance =
+          std::max(extent.max_horizontal_distance, (x - p.centroid).head<2>().norm() + p.diameter + 2 * step[&x - points.data()]);
     }
-    extent.min_z = std::min(extent.min_z, x.z());
+    extent.min_z = std::min(extent.min_z, x.z() - 2 * step[&x - points.data()]);
   }
   const std::unique_ptr<WaveGreenFunction> green =
       s.env.infinite_depth() ? make_deep_water_green(K) : make_finite_depth_green(K, s.env.depth, extent);
@@ -528,10 +538,8 @@ FieldPointResult BemSolver::field_points(const FrequencyResult& result, const st
   }
   const bool finite = !s.env.infinite_depth();
   const Eigen::Index np = static_cast<Eigen::Index>(points.size());
-  Eigen::MatrixXcd field(np, m);
-#pragma omp parallel for schedule(dynamic, 1)
-  for (Eigen::Index q = 0; q < np; ++q) {
-    const Vec3& x = points[q];
+  // The representation formula at one point: the disturbance potentials of the 6 + headings problems.
+  auto represent = [&](const Vec3& x) {
     Eigen::RowVectorXcd acc = Eigen::RowVectorXcd::Zero(m);
     for (Eigen::Index j = 0; j < n; ++j) {
       const Panel& p = s.mesh.panels[j];
@@ -559,10 +567,34 @@ FieldPointResult BemSolver::field_points(const FrequencyResult& result, const st
       const cdouble S = sr + sw, D = dr + dw;
       acc += (D * phi.row(j) - S * sigma.row(j)) / (4 * pi);
     }
-    field.row(q) = acc;
+    return acc;
+  };
+  Eigen::MatrixXcd field(np, m);
+  std::array<Eigen::MatrixXcd, 3> gradient{Eigen::MatrixXcd(np, m), Eigen::MatrixXcd(np, m), Eigen::MatrixXcd(np, m)};
+#pragma omp parallel for schedule(dynamic, 1)
+  for (Eigen::Index q = 0; q < np; ++q) {
+    const Vec3& x = points[q];
+    const double h = step[q];
+    field.row(q) = represent(x);
+    for (int c = 0; c < 2; ++c) {
+      const Vec3 e = h * Vec3::Unit(c);
+      gradient[c].row(q) = (represent(x + e) - represent(x - e)) / (2 * h);
+    }
+    const Vec3 ez = h * Vec3::UnitZ();
+    if (x.z() + h > 0) {
+      gradient[2].row(q) = (3.0 * field.row(q) - 4.0 * represent(x - ez) + represent(x - 2 * ez)) / (2 * h);
+    } else if (finite && x.z() - h < -s.env.depth) {
+      gradient[2].row(q) = (-3.0 * field.row(q) + 4.0 * represent(x + ez) - represent(x + 2 * ez)) / (2 * h);
+    } else {
+      gradient[2].row(q) = (represent(x + ez) - represent(x - ez)) / (2 * h);
+    }
   }
   FieldPointResult out;
   out.radiation_potential = field.leftCols(6);
+  for (int c = 0; c < 3; ++c) {
+    out.radiation_velocity[c] = gradient[c].leftCols(6);
+    out.diffraction_velocity[c].resize(np, static_cast<Eigen::Index>(nh));
+  }
   out.incident_potential.resize(np, static_cast<Eigen::Index>(nh));
   out.diffraction_potential.resize(np, static_cast<Eigen::Index>(nh));
   out.diffraction_elevation.resize(np, static_cast<Eigen::Index>(nh));
@@ -573,6 +605,10 @@ FieldPointResult BemSolver::field_points(const FrequencyResult& result, const st
       out.diffraction_potential(q, static_cast<Eigen::Index>(b)) = inc + field(q, 6 + static_cast<Eigen::Index>(b));
       out.diffraction_elevation(q, static_cast<Eigen::Index>(b)) =
           cdouble(0, -omega / s.env.g) * out.diffraction_potential(q, static_cast<Eigen::Index>(b));
+      const Eigen::Vector3cd incident_velocity = waves[b].velocity(points[q]);
+      for (int c = 0; c < 3; ++c) {
+        out.diffraction_velocity[c](q, static_cast<Eigen::Index>(b)) = incident_velocity(c) + gradient[c](q, 6 + static_cast<Eigen::Index>(b));
+      }
     }
   }
   return out;

@@ -6,6 +6,7 @@
 #include "bem/results.hpp"
 #include "mesher/panel_mesh.hpp"
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -43,6 +44,10 @@ struct FieldPointResult {
   /// Elevation η = −(iω/g) φ of the fixed body's diffraction field (points at z = 0), per unit
   /// incident amplitude: its modulus is the crest amplification factor [-].
   Eigen::MatrixXcd diffraction_elevation;
+  /// Fluid velocity ∇φ, component c = x, y, z: points × 6 per unit velocity of mode j [m/s per m/s],
+  /// and points × headings of the fixed body's diffraction field (incident + scattered) per unit
+  /// incident amplitude [m/s per m].
+  std::array<Eigen::MatrixXcd, 3> radiation_velocity, diffraction_velocity;
 };
 
 /// Owns the frequency-independent parts of a mesh (geometry, Rankine integrals) and the work

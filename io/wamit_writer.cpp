@@ -4,6 +4,7 @@
 
 #include "mesher/errors.hpp"
 
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -22,6 +23,9 @@ constexpr const char* radiation_line = "%14.6E%6d%6d%14.6E%14.6E\n";
 constexpr const char* radiation_limit_line = "%14.6E%6d%6d%14.6E\n";
 constexpr const char* excitation_line = "%14.6E%14.6E%6d%14.6E%14.6E%14.6E%14.6E\n";
 constexpr const char* hydrostatics_line = "%6d%6d %14.6E\n";
+constexpr const char* drift_line = "%14.6E%14.6E%14.6E%6d%14.6E%14.6E%14.6E%14.6E\n";
+constexpr const char* field_point_head = "%14.6E%14.6E%6d";
+constexpr const char* complex_columns = "%14.6E%14.6E%14.6E%14.6E";
 
 /// printf into a std::string (lines here are far below the buffer size).
 template <typename... Args>
@@ -59,7 +63,8 @@ WamitWriter::WamitWriter(const std::filesystem::path& directory, const std::stri
       name_(name),
       environment_(environment),
       heading_deg_(std::move(heading_deg)),
-      ulen_(ulen) {
+      ulen_(ulen),
+      append_(append) {
   if (!(environment.rho > 0) || !(environment.g > 0) || !(ulen > 0) || !std::isfinite(ulen)) {
     throw std::invalid_argument("WamitWriter: rho, g and ulen must be positive");
   }
@@ -138,6 +143,103 @@ void WamitWriter::write_excitation(std::ofstream& file, const std::string& exten
   }
   file << lines;
   flush(file, path(extension));
+}
+
+namespace {
+
+// |x|, phase [deg], Re, Im with -0 cleaned.
+std::string complex_fields(std::complex<double> x) {
+  const std::complex<double> c(clean(x.real()), clean(x.imag()));
+  return format(complex_columns, std::abs(c), std::arg(c) * 180.0 / std::numbers::pi, c.real(), c.imag());
+}
+
+void write_drift_lines(std::ofstream& file, const std::filesystem::path& path, double period,
+                       const std::vector<double>& heading_deg, const std::vector<bem::Vec6>& drift,
+                       const std::vector<int>& modes, double rho_g, double ulen) {
+  if (drift.size() != heading_deg.size()) {
+    throw std::invalid_argument("WamitWriter::write_drift: " + std::to_string(drift.size()) + " drift vectors for " +
+                                std::to_string(heading_deg.size()) + " headings (" + path.string() + ")");
+  }
+  std::string lines;
+  for (std::size_t h = 0; h < drift.size(); ++h) {
+    for (int i : modes) {
+      const double f = clean(drift[h](i - 1) / (rho_g * std::pow(ulen, 1 + rotational(i))));
+      lines += format(drift_line, period, heading_deg[h], heading_deg[h], i, std::abs(f), f < 0 ? 180.0 : 0.0, f, 0.0);
+    }
+  }
+  file << lines;
+  flush(file, path);
+}
+
+}  // namespace
+
+void WamitWriter::write_drift(const bem::FrequencyResult& result) {
+  const bem::FrequencyResult::MeanDriftSet& m = result.drift_momentum;
+  const bem::FrequencyResult::MeanDriftSet& p = result.drift_pressure;
+  if (m.fixed.empty() && p.fixed.empty()) return;
+  if (!(result.omega > 0) || std::isinf(result.omega)) return;  // no waves at the limits
+  const double period = 2 * std::numbers::pi / result.omega, rho_g = environment_.rho * environment_.g;
+  const bool floating = !m.floating.empty() || !p.floating.empty();
+  auto ensure = [&](std::ofstream& file, const std::string& stem, const std::string& extension) {
+    if (!file.is_open()) file = open(directory_ / (stem + "." + extension), append_);
+  };
+  const std::vector<int> momentum_modes{1, 2, 6}, pressure_modes{1, 2, 3, 4, 5, 6};
+  const std::string fixed_stem = name_ + "_fixed";
+  if (!m.fixed.empty()) {
+    ensure(drift_momentum_, name_, "8");
+    write_drift_lines(drift_momentum_, path("8"), period, heading_deg_, floating && !m.floating.empty() ? m.floating : m.fixed,
+                      momentum_modes, rho_g, ulen_);
+    if (floating) {
+      ensure(drift_momentum_fixed_, fixed_stem, "8");
+      write_drift_lines(drift_momentum_fixed_, directory_ / (fixed_stem + ".8"), period, heading_deg_, m.fixed, momentum_modes,
+                        rho_g, ulen_);
+    }
+  }
+  if (!p.fixed.empty()) {
+    ensure(drift_pressure_, name_, "9");
+    write_drift_lines(drift_pressure_, path("9"), period, heading_deg_, floating && !p.floating.empty() ? p.floating : p.fixed,
+                      pressure_modes, rho_g, ulen_);
+    if (floating) {
+      ensure(drift_pressure_fixed_, fixed_stem, "9");
+      write_drift_lines(drift_pressure_fixed_, directory_ / (fixed_stem + ".9"), period, heading_deg_, p.fixed, pressure_modes,
+                        rho_g, ulen_);
+    }
+  }
+}
+
+void WamitWriter::write_field_points(const bem::FieldPointResponse& r) {
+  if (r.points.empty() || !(r.omega > 0) || std::isinf(r.omega)) return;
+  const double period = 2 * std::numbers::pi / r.omega;
+  const double rho_g = environment_.rho * environment_.g;
+  const bool floating = r.floating();
+  const Eigen::MatrixXcd& eta = floating ? r.elevation_floating : r.elevation;
+  const Eigen::MatrixXcd& pressure = floating ? r.pressure_floating : r.pressure;
+  const std::array<Eigen::MatrixXcd, 3>& velocity = floating ? r.velocity_floating : r.velocity;
+  std::string surface, below;
+  for (std::size_t h = 0; h < heading_deg_.size(); ++h) {
+    const Eigen::Index b = static_cast<Eigen::Index>(h);
+    for (std::size_t q = 0; q < r.points.size(); ++q) {
+      const Eigen::Index i = static_cast<Eigen::Index>(q);
+      const std::string head = format(field_point_head, period, heading_deg_[h], static_cast<int>(q + 1));
+      if (r.on_free_surface[q]) {
+        surface += head + complex_fields(eta(i, b)) + "\n";
+      } else {
+        std::string line = head + complex_fields(pressure(i, b) / rho_g);
+        for (int c = 0; c < 3; ++c) line += complex_fields(velocity[c](i, b) / r.omega);
+        below += line + "\n";
+      }
+    }
+  }
+  if (!surface.empty()) {
+    if (!elevation_.is_open()) elevation_ = open(path("6p"), append_);
+    elevation_ << surface;
+    flush(elevation_, path("6p"));
+  }
+  if (!below.empty()) {
+    if (!kinematics_.is_open()) kinematics_ = open(path("5p"), append_);
+    kinematics_ << below;
+    flush(kinematics_, path("5p"));
+  }
 }
 
 void WamitWriter::write_hydrostatics(const bem::Hydrostatics& hydrostatics) {

@@ -10,6 +10,17 @@
 //   NAME.2/.3 printf("%14.6E%14.6E%6d%14.6E%14.6E%14.6E%14.6E\n",
 //                    PER, BETA, I, |Xbar|, phase, Re Xbar, Im Xbar)
 //   NAME.hst  printf("%6d%6d %14.6E\n", I, J, Cbar)
+//   NAME.8/.9 printf("%14.6E%14.6E%14.6E%6d%14.6E%14.6E%14.6E%14.6E\n",
+//                    PER, BETA1, BETA2, I, |Fbar|, phase, Re Fbar, Im Fbar)
+//             mean drift (.8 momentum: I = 1, 2, 6; .9 pressure: I = 1..6), BETA1 = BETA2 = the
+//             heading (unidirectional), Im = 0 and phase 0 or 180 (the mean force is real);
+//             Fbar_i = F_i / (ρ g L^(1+k)) per unit wave amplitude squared, k = 0, 1.
+//   NAME.6p   printf("%14.6E%14.6E%6d%14.6E%14.6E%14.6E%14.6E\n", PER, BETA, IPOINT, |η|, phase, Re η, Im η)
+//             free-surface elevation per unit wave amplitude at the field points on z = 0.
+//   NAME.5p   printf("%14.6E%14.6E%6d" + 4 × "%14.6E%14.6E%14.6E%14.6E" + "\n", PER, BETA, IPOINT,
+//                    then |·|, phase, Re, Im of pbar, ubar, vbar, wbar)
+//             pressure pbar = p/(ρ g A) and velocity (u, v, w)bar = V/(A ω) (WAMIT's forms) at the
+//             submerged field points. IPOINT counts the points of the input from 1, over both files.
 //
 // PER = 2π/ω [s]; BETA = heading [deg] (direction of propagation, counter-clockwise from +x);
 // phase = atan2(Im, Re) [deg] in (-180, 180], so X = |X| e^{i phase} with the e^{iωt} convention.
@@ -23,6 +34,7 @@
 #pragma once
 
 #include "bem/hydrostatics.hpp"
+#include "bem/field_point_response.hpp"
 #include "bem/results.hpp"
 
 #include <filesystem>
@@ -58,6 +70,17 @@ class WamitWriter final {
   /// Writes NAME.hst (created or truncated) from the dimensional restoring matrix [SI].
   void write_hydrostatics(const bem::Hydrostatics& hydrostatics);
 
+  /// Appends the mean drift of one frequency: NAME.8 from result.drift_momentum and NAME.9 from
+  /// result.drift_pressure, the freely floating body when it was computed, else the body held
+  /// fixed; with both, the fixed body also to NAME_fixed.8/.9. Files are created on the first call
+  /// with drift (truncated, or appended with `append`). Nothing when no drift was computed.
+  void write_drift(const bem::FrequencyResult& result);
+
+  /// Appends the field-point lines of one frequency to NAME.6p (points with z = 0: elevation) and
+  /// NAME.5p (points below: pressure and velocity), the freely floating body's fields when they
+  /// were computed, else the fixed body's. The files are created on the first call.
+  void write_field_points(const bem::FieldPointResponse& response);
+
   /// Path of the file with this extension ("1", "2", "3", "hst") in the output directory.
   [[nodiscard]] std::filesystem::path path(const std::string& extension) const;
 
@@ -73,6 +96,10 @@ class WamitWriter final {
   std::ofstream added_mass_;  ///< NAME.1
   std::ofstream haskind_;     ///< NAME.2
   std::ofstream diffraction_; ///< NAME.3
+  bool append_;
+  std::ofstream drift_momentum_, drift_pressure_;               ///< NAME.8, NAME.9 (opened on first use)
+  std::ofstream drift_momentum_fixed_, drift_pressure_fixed_;   ///< NAME_fixed.8/.9
+  std::ofstream elevation_, kinematics_;                        ///< NAME.6p, NAME.5p
 };
 
 }  // namespace tethys::io

@@ -1,6 +1,11 @@
-// Far-field mean drift: the formula against the short-wave limit of a vertical cylinder, and the
-// BEM against the exact linear (MacCamy & Fuchs) far field of a bottom-mounted cylinder.
+// Mean drift: the far-field formula against the short-wave limit of a vertical cylinder; far field
+// and near field (pressure integration) against the exact linear (MacCamy & Fuchs) result of a
+// bottom-mounted cylinder; far field against near field for a fixed truncated cylinder, a freely
+// floating hemisphere and (yaw) a box in oblique waves; yaw zero on axisymmetric bodies.
 #include "bem/drift.hpp"
+#include "bem/free_floating.hpp"
+#include "bem/mean_drift.hpp"
+#include "bem/near_field_drift.hpp"
 #include "bem/solver.hpp"
 #include "mesher/primitive_shapes.hpp"
 
@@ -67,6 +72,110 @@ TEST(MeanDrift, BottomMountedCylinderMatchesMacCamyFuchs) {
     EXPECT_NEAR(d.surge[0] / exact, 1.0, 0.02);
     EXPECT_LT(std::abs(d.sway[0]), 1e-3 * std::abs(exact));
   }
+}
+
+// Near field (pressure integration) on the same bottom-mounted cylinder as above: within 2% of the
+// exact linear result (the target). The quadratic velocity and waterline terms nearly
+// cancel, so the near field needs the finer vertical panelling near z = 0 more than the far field.
+TEST(MeanDrift, NearFieldBottomMountedCylinderMatchesMacCamyFuchs) {
+  const double a = 1.0, h = 3.0;
+  const PanelMesh mesh = make_vertical_cylinder(a, h, 48, 24, 0, false);
+  bem::Environment env;
+  env.depth = h;
+  bem::BemSolver solver(mesh, env);
+  const bem::SurfaceGradient gradient(mesh);
+  for (double ka : {0.8, 1.5}) {
+    const double k = ka / a, omega = std::sqrt(env.g * k * std::tanh(k * h));
+    const bem::FrequencyResult r = solver.solve(omega, {0.0});
+    const std::vector<bem::Vec6> d = bem::near_field_mean_drift(mesh, gradient, r, env, {0.0}, Vec3::Zero());
+    const double cg_over_c = 0.5 * (1 + 2 * k * h / std::sinh(2 * k * h));
+    const double exact = exact_cylinder_drift(env.rho, env.g, k, a, cg_over_c);
+    std::printf("k a %.1f: near-field drift BEM %.5g N/m^2, MacCamy-Fuchs %.5g (%.2f%%)\n", ka, d[0](0), exact,
+                100 * (d[0](0) / exact - 1));
+    EXPECT_NEAR(d[0](0) / exact, 1.0, 0.02);
+    EXPECT_LT(std::abs(d[0](1)), 1e-3 * std::abs(exact));
+    EXPECT_LT(std::abs(d[0](5)), 1e-3 * std::abs(exact) * a);
+  }
+}
+
+// Prints and compares far field and near field for surge, sway and yaw.
+void expect_far_equals_near(const char* what, const bem::Vec6& far, const bem::Vec6& near, double tolerance,
+                            double force_scale, double moment_scale) {
+  std::printf("%s: far field surge %.5g sway %.5g yaw %.5g; near field %.5g %.5g %.5g\n", what, far(0), far(1), far(5),
+              near(0), near(1), near(5));
+  EXPECT_NEAR(near(0), far(0), tolerance * force_scale) << what << " surge";
+  EXPECT_NEAR(near(1), far(1), tolerance * force_scale) << what << " sway";
+  EXPECT_NEAR(near(5), far(5), tolerance * moment_scale) << what << " yaw";
+}
+
+// Truncated cylinder a = 1, draft 1, deep water, held fixed, k a = 1: the two methods agree
+// within 3% (the target) and yaw is zero on the axisymmetric body.
+TEST(MeanDrift, FixedTruncatedCylinderFarFieldEqualsNearField) {
+  const double a = 1.0;
+  const PanelMesh mesh = make_vertical_cylinder(a, 1.0, 40, 12, 6, true);
+  bem::Environment env;
+  bem::BemSolver solver(mesh, env);
+  const bem::SurfaceGradient gradient(mesh);
+  const double omega = std::sqrt(env.g * 1.0 / a);
+  bem::FrequencyResult r = solver.solve(omega, {0.0, 45.0});
+  bem::add_mean_drift(r, mesh, gradient, env, {0.0, 45.0}, Vec3::Zero());
+  for (std::size_t b = 0; b < 2; ++b) {
+    const double scale = r.drift_momentum.fixed[b].head<2>().norm();
+    expect_far_equals_near(b == 0 ? "fixed cylinder, 0 deg" : "fixed cylinder, 45 deg", r.drift_momentum.fixed[b],
+                           r.drift_pressure.fixed[b], 0.03, scale, scale * a);
+    // Axisymmetric: no yaw moment (both methods; 1e-3 of F a: the rounding of the sums).
+    EXPECT_LT(std::abs(r.drift_momentum.fixed[b](5)), 1e-3 * scale * a);
+    EXPECT_LT(std::abs(r.drift_pressure.fixed[b](5)), 1e-3 * scale * a);
+  }
+}
+
+// Freely floating hemisphere a = 1 (mass ρV, CoG 0.3 a below the waterline, radii of gyration
+// 0.35 a), deep water, K a = 0.6 and 1.2: far field = near field within 3% (the target).
+TEST(MeanDrift, FloatingHemisphereFarFieldEqualsNearField) {
+  const double a = 1.0;
+  const PanelMesh mesh = make_floating_hemisphere(a, 14, 40);
+  bem::Environment env;
+  bem::BemSolver solver(mesh, env);
+  const bem::SurfaceGradient gradient(mesh);
+  const bem::EquilibriumBody body =
+      bem::equilibrium_body(solver.hydrostatics().volume, Vec3(0, 0, -0.3 * a), Vec3::Constant(0.35 * a), Vec3::Zero(), env);
+  const bem::Mat6 stiffness = solver.hydrostatics().stiffness + body.gravity_stiffness;
+  for (double Ka : {0.6, 1.2}) {
+    const double omega = std::sqrt(env.g * Ka / a);
+    bem::FrequencyResult r = solver.solve(omega, {30.0});
+    const std::vector<bem::Vec6c> motions = bem::free_floating_motions(r, body.mass_matrix, stiffness);
+    bem::add_mean_drift(r, mesh, gradient, env, {30.0}, Vec3::Zero(), motions);
+    const double scale = r.drift_momentum.floating[0].head<2>().norm();
+    char what[64];
+    std::snprintf(what, sizeof what, "floating hemisphere K a %.1f", Ka);
+    expect_far_equals_near(what, r.drift_momentum.floating[0], r.drift_pressure.floating[0], 0.03, scale, scale * a);
+    std::snprintf(what, sizeof what, "fixed hemisphere K a %.1f", Ka);
+    expect_far_equals_near(what, r.drift_momentum.fixed[0], r.drift_pressure.fixed[0], 0.03,
+                           r.drift_momentum.fixed[0].head<2>().norm(), scale * a);
+  }
+}
+
+// A box 4 × 2 m, draft 1 m (936 panels), in waves 30° off its long axis has a yaw drift moment:
+// far field (Newman's formula) and near field agree within 3% of |F| and of the moment scale
+// |F| × 2 m, fixed and freely floating (measured: fixed surge 0.1%, sway 1.0%, yaw 0.8% of the
+// scale; the near field converges slowly at the box's sharp edges: 416 panels give 1.5%, 2.7%).
+TEST(MeanDrift, BoxYawMomentFarFieldEqualsNearField) {
+  const PanelMesh mesh = make_box(4.0, 2.0, 1.0, 24, 12, 9);
+  bem::Environment env;
+  bem::BemSolver solver(mesh, env);
+  const bem::SurfaceGradient gradient(mesh);
+  const double omega = std::sqrt(env.g * 1.2);
+  bem::FrequencyResult r = solver.solve(omega, {30.0});
+  const bem::EquilibriumBody body =
+      bem::equilibrium_body(solver.hydrostatics().volume, Vec3(0, 0, -0.4), Vec3(0.7, 1.2, 1.25), Vec3::Zero(), env);
+  const std::vector<bem::Vec6c> motions =
+      bem::free_floating_motions(r, body.mass_matrix, solver.hydrostatics().stiffness + body.gravity_stiffness);
+  bem::add_mean_drift(r, mesh, gradient, env, {30.0}, Vec3::Zero(), motions);
+  const double scale = r.drift_momentum.fixed[0].head<2>().norm();
+  EXPECT_GT(std::abs(r.drift_momentum.fixed[0](5)), 0.05 * scale * 2.0);  // a real yaw moment
+  expect_far_equals_near("fixed box, 30 deg", r.drift_momentum.fixed[0], r.drift_pressure.fixed[0], 0.03, scale, scale * 2.0);
+  expect_far_equals_near("floating box, 30 deg", r.drift_momentum.floating[0], r.drift_pressure.floating[0], 0.03,
+                         r.drift_momentum.floating[0].head<2>().norm(), r.drift_momentum.floating[0].head<2>().norm() * 2.0);
 }
 
 }  // namespace
