@@ -10,6 +10,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <optional>
 
 namespace tethys::motion {
 namespace {
@@ -137,22 +138,48 @@ Mat6 newman_force_spectrum(const DriftCoefficients& drift, const std::vector<Spr
                                omega_max, mu, points);
 }
 
+/// ∂D/∂β [per rad] at (ω, β): central difference of the heading interpolant (the average slope of
+/// the two segments at a solved heading), one-sided at the edge of the solved span, zero with one heading.
+Vec6 heading_derivative(const DriftCoefficients& drift, double omega, double heading_deg) {
+  constexpr double step = 0.5;  // [deg], well inside any gap between solved headings
+  const double per_rad = 180 / std::numbers::pi;
+  auto value = [&](double deg) -> std::optional<Vec6> {
+    try {
+      return drift.at(omega, deg);
+    } catch (const InputError&) {
+      return std::nullopt;
+    }
+  };
+  const std::optional<Vec6> plus = value(heading_deg + step), minus = value(heading_deg - step);
+  if (plus && minus) return (*plus - *minus) / (2 * step) * per_rad;
+  const Vec6 centre = drift.at(omega, heading_deg);
+  if (plus) return (*plus - centre) / step * per_rad;
+  if (minus) return (centre - *minus) / step * per_rad;
+  return Vec6::Zero();
+}
+
 Mat6 wave_drift_damping(const DriftCoefficients& drift, const std::vector<SpreadHeading>& headings,
                         const WaveSpectrum& spectrum, const std::vector<double>& omega, double g) {
   Mat6 b = Mat6::Zero();
   if (drift.empty()) return b;
   const std::vector<double> w = trapezoid_weights(omega);
+  constexpr int loads[3] = {0, 1, 5};  // surge and sway forces, yaw moment
   for (const SpreadHeading& h : headings) {
     const double beta = h.heading_deg * std::numbers::pi / 180;
-    const double n[2] = {std::cos(beta), std::sin(beta)};
+    const double n[2] = {std::cos(beta), std::sin(beta)}, t[2] = {-std::sin(beta), std::cos(beta)};
     for (std::size_t k = 0; k < omega.size(); ++k) {
       const double wk = omega[k];
       const double s = spectrum(wk);
       if (s == 0) continue;
-      const Vec6 d = drift.at(wk, h.heading_deg), dd = drift.derivative(wk, h.heading_deg);
-      for (int i = 0; i < 2; ++i) {
-        const double per_amplitude = wk / g * (wk * dd(i) + 4 * d(i));  // Aranha (1994), deep water
-        for (int j = 0; j < 2; ++j) b(i, j) += h.weight * 2 * w[k] * s * per_amplitude * n[j];
+      const Vec6 d = drift.at(wk, h.heading_deg), dw = drift.derivative(wk, h.heading_deg);
+      const Vec6 db = heading_derivative(drift, wk, h.heading_deg);
+      for (const int i : loads) {
+        // Aranha (1994): F̄(U) = (1 − 4τ cos β) F̄(ω − kU cos β, β + 2τ sin β), τ = Uω/g, for a
+        // velocity U along x; B = −∂F̄/∂U (Clark, Malenica & Molin 1993), and likewise along y.
+        for (int j = 0; j < 2; ++j) {
+          const double per_amplitude = wk / g * ((wk * dw(i) + 4 * d(i)) * n[j] + 2 * db(i) * t[j]);
+          b(i, j) += h.weight * 2 * w[k] * s * per_amplitude;
+        }
       }
     }
   }

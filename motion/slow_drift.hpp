@@ -64,12 +64,14 @@ using DriftFunction = std::function<Vec6(double omega)>;
 [[nodiscard]] Mat6 newman_force_spectrum(const DriftFunction& drift, const WaveSpectrum& spectrum, double omega_min,
                                          double omega_max, double mu, int points = 400);
 
-/// Wave-drift damping of the horizontal translations (Aranha 1994, deep water; its direction
-/// factors as in Clark, Malenica & Molin 1993 without the heading-derivative term):
-///   B_ij(ω, β) = (ω/g) (ω ∂D_i/∂ω + 4 D_i) n_j,  n = (cos β, sin β),  i, j ∈ {surge, sway}
-/// per unit amplitude², and for the sea state B_wd = Σ_h w_h 2 ∫ S(ω) B(ω, β_h) dω [N s/m]. The
-/// diagonal is floored at zero (a negative value, possible where D falls steeply with ω, would
-/// feed the slow drift; we do not let it). The yaw term is not given by Aranha's formula and is left zero.
+/// Wave-drift damping of the horizontal translations (Aranha 1994, deep water; Clark, Malenica &
+/// Molin 1993), per unit amplitude², for the surge and sway forces and the yaw moment (i = 1, 2, 6)
+/// against the surge and sway velocity (j = 1, 2):
+///   B_ij(ω, β) = (ω/g) [(ω ∂D_i/∂ω + 4 D_i) n_j + 2 ∂D_i/∂β t_j],  n = (cos β, sin β), t = (−sin β, cos β),
+/// and for the sea state B_wd = Σ_h w_h 2 ∫ S(ω) B(ω, β_h) dω [N s/m, N s]. ∂D/∂β by differences of
+/// the heading interpolant (zero with a single heading). A negative surge or sway diagonal (possible
+/// where D falls steeply with ω) is floored at zero with its row's coupling, so that it never feeds
+/// the slow drift. Yaw-rate damping is not given by Aranha's formula and is left zero.
 [[nodiscard]] Mat6 wave_drift_damping(const DriftCoefficients& drift, const std::vector<SpreadHeading>& headings,
                                       const WaveSpectrum& spectrum, const std::vector<double>& omega, double g);
 

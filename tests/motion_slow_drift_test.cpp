@@ -93,7 +93,9 @@ TEST(MotionSlowDrift, DriftCoefficientsFromTheDatabaseAndAranhaDamping) {
   EXPECT_NEAR(drift.derivative(0.55, 0)(0), c, 1e-6);
   EXPECT_THROW((void)drift.at(0.5, 120.0), tethys::InputError);
 
-  // Aranha, head sea: B = 2 ∫ S (ω/g)(ω c + 4 c ω) dω = (10 c/g) m2.
+  // Aranha, head sea: B11 = 2 ∫ S (ω/g)(ω c + 4 c ω) dω = (10 c/g) m2; the heading terms
+  // (ω/g) 2 ∂D_i/∂β cos β with ∂D_x/∂β = −2cω/π and ∂D_y/∂β = 2cω/π per rad (one-sided at the edge
+  // 0° of the solved span 0–90°): B12 = −(8c/πg) m2, B22 = (8c/πg) m2.
   const WaveSpectrum s = make_wave_spectrum(SpectrumKind::jonswap, 5.0, 9.0, 3.3);
   std::vector<double> grid;
   for (int i = 0; i <= 1800; ++i) grid.push_back(0.2 + i * 0.001);
@@ -102,7 +104,8 @@ TEST(MotionSlowDrift, DriftCoefficientsFromTheDatabaseAndAranhaDamping) {
   for (std::size_t k = 0; k < grid.size(); ++k) m2 += tw[k] * grid[k] * grid[k] * s(grid[k]);
   const Mat6 b = wave_drift_damping(drift, {{0.0, 1.0}}, s, grid, 9.80665);
   EXPECT_NEAR(b(0, 0), 10 * c / 9.80665 * m2, 1e-9 * b(0, 0));  // the same trapezoidal sums
-  EXPECT_NEAR(b(0, 1), 0.0, 1e-9 * b(0, 0));
+  EXPECT_NEAR(b(0, 1), -8 * c / (pi * 9.80665) * m2, 1e-9 * b(0, 0));
+  EXPECT_NEAR(b(1, 1), 8 * c / (pi * 9.80665) * m2, 1e-9 * b(0, 0));
   EXPECT_EQ(b(5, 5), 0.0);
   // Mean drift 2 ∫ S D dω = 2 c m1.
   double m1 = 0;
