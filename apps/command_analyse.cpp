@@ -461,7 +461,10 @@ std::string analyse_usage() {
          "Meshes the model (with lids), solves the BEM over its solve: frequencies and headings with\n"
          "irregular-frequency removal (NAME.1/.2/.3/.hst/.nc as 'solve' writes them), then the motions\n"
          "on its mass properties, tethers and Morison members: static offset, natural periods, Oran's\n"
-         "tether modes and RAOs. Writes natural_periods.csv, tether_modes.csv, raos.csv and NAME.4 in DIR.\n";
+         "tether modes and RAOs. Writes natural_periods.csv, tether_modes.csv, raos.csv and NAME.4 in DIR.\n"
+         "With sea_states: or scatter_diagram: in the model, the statistics of each sea state (wave-frequency,\n"
+         "slow-drift and wind-gust response, extremes, air gap, tether tensions): statistics.csv and\n"
+         "statistics.json; with statistics: mispositioning: also tether_mispositioning.csv.\n";
 }
 
 std::string demo_usage() {
