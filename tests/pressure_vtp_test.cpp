@@ -195,6 +195,7 @@ TEST(PressureVtp, WellFormedOneValuePerHullPanelAndThePressureOfThePotential) {
     EXPECT_NEAR(arrays.at("radiation_pressure_heave_abs")[i], heave, printed * heave) << "panel " << i;
     const std::complex<double> p = std::complex<double>(0, -omega * env.rho) * r.diffraction_potential(e, 1);
     EXPECT_NEAR(arrays.at("diffraction_pressure_22.5deg_abs")[i], std::abs(p), printed * std::abs(p)) << "panel " << i;
+    // Degrees up to 180 printed to 9 digits: at most 5e-7 off.
     EXPECT_NEAR(arrays.at("diffraction_pressure_22.5deg_phase")[i], std::arg(p) * deg, 1e-6) << "panel " << i;
     EXPECT_NEAR(arrays.at("area")[i], mesh.panels[i].area, printed * mesh.panels[i].area) << "panel " << i;
   }
