@@ -93,7 +93,7 @@ SeaStateStatistics sea_state_statistics(const MotionModel& model, const bem::Hyd
     const bool restrained = k0(0, 0) > 0 && k0(1, 1) > 0 && k0(5, 5) > 0;
     if (restrained) {
       loads.mean_drift += out.mean_drift;
-      loads.wind += out.mean_wind;
+      loads.wind = out.mean_wind;  // this sea state's wind replaces the analysis' (the model's) mean wind
       out.statics = solve_static_offset(model, hydro.hydrostatics, env, loads, options.statics);
     } else {
       out.statics = base.statics;

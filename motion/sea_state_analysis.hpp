@@ -86,7 +86,9 @@ struct SeaStateStatistics {
 };
 
 /// Statistics of one sea state. `options` and `base` are what analyse() used and gave (its static
-/// loads, statics options, RAO options, natural periods). Throws InputError naming the sea state
+/// loads, statics options, RAO options, natural periods); the sea state's mean drift is added to
+/// options.loads, and its wind (input.wind with the sea state's speed and direction) replaces
+/// options.loads.wind. Throws InputError naming the sea state
 /// for a heading outside the solved ones or bad input.
 [[nodiscard]] SeaStateStatistics sea_state_statistics(const MotionModel& model, const bem::HydroDatabase& hydro,
                                                       const AnalysisOptions& options, const AnalysisResult& base,
