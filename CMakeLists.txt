@@ -64,6 +64,7 @@ enable_testing()
 # One library per stage folder (DESIGN.md); dependencies point down the data flow only.
 add_subdirectory(mesher)
 add_subdirectory(bem)
+add_subdirectory(hybrid)
 add_subdirectory(motion)
 add_subdirectory(io)
 add_subdirectory(apps)

@@ -137,9 +137,11 @@ SolveOptions parse_solve(const std::vector<std::string>& args, std::size_t first
     }
     if (arg.rfind("-", 0) != 0 || arg == "-") {
       if (ends_with(arg, ".yaml") || ends_with(arg, ".yml")) {
-        throw InputError("model files (.yaml) come with the mesher; use --mesh FILE for now");
+        if (!options.model.empty()) throw InputError("solve takes one model (got " + options.model + " and " + arg + ")");
+        options.model = arg;
+        continue;
       }
-      throw InputError("unexpected argument '" + arg + "' (give the mesh as --mesh FILE)");
+      throw InputError("unexpected argument '" + arg + "' (give a model MODEL.yaml or the mesh as --mesh FILE)");
     }
     // --flag=value or --flag value
     std::string flag = arg, value;
@@ -201,6 +203,8 @@ SolveOptions parse_solve(const std::vector<std::string>& args, std::size_t first
       options.symmetry = parse_symmetry(value);
     } else if (flag == "--ref") {
       options.reference_point = parse_point(value);
+    } else if (flag == "--vtp-omega") {
+      options.vtp_omega = value == "first" ? 0.0 : positive(value, "--vtp-omega", " rad/s (or 'first')");
     } else if (flag == "--cog") {
       options.cog = parse_point(value, "--cog");
     } else if (flag == "--gyration") {
@@ -210,12 +214,16 @@ SolveOptions parse_solve(const std::vector<std::string>& args, std::size_t first
       }
     } else if (flag == "--field-points") {
       options.field_points = value;
-    } else if (flag == "--vtp-omega") {
-      options.vtp_omega = value == "first" ? 0.0 : positive(value, "--vtp-omega", " rad/s (or 'first')");
     }
   }
   if (options.gyration && !options.cog) throw InputError("--gyration needs --cog (the body's centre of gravity)");
-  if (options.mesh.empty()) throw InputError("solve needs --mesh FILE (the panel mesh: .gdf, .dat, .stl, ...)");
+  options.given = seen;
+  if (!options.model.empty() && !options.mesh.empty()) {
+    throw InputError("solve takes a model (" + options.model + ") or --mesh FILE, not both");
+  }
+  if (options.mesh.empty() && options.model.empty()) {
+    throw InputError("solve needs a model MODEL.yaml or --mesh FILE (the panel mesh: .gdf, .dat, .stl, ...)");
+  }
   if (options.out.empty()) throw InputError("solve needs --out DIR (where the WAMIT files go)");
   if (!omega_given) options.omega = parse_omega(default_omega);
   return options;

@@ -5,7 +5,11 @@
 
 #include "apps/cli_options.hpp"
 #include "apps/model_to_motion.hpp"
+#include "apps/hybrid_recorder.hpp"
 #include "apps/solve_mesh.hpp"
+#include "hybrid/assembly.hpp"
+#include "hybrid/member_loads.hpp"
+#include "hybrid/model_axes.hpp"
 #include "io/model_reader.hpp"
 #include "io/motion_writers.hpp"
 #include "io/report_writer.hpp"
@@ -192,6 +196,28 @@ void print_summary(const AnalysisRun& run) {
   }
 }
 
+/// Member and joint loads (excitation + radiation of the RAO motion) at every solved frequency
+/// and heading, into `dir` (io/member_writers.hpp).
+void write_member_loads(const HybridRecorder& recorder, const AnalysisRun& run, const bem::Environment& env,
+                        const Vec3& ref, const std::filesystem::path& dir) {
+  const motion::RaoResult& raos = run.result.raos;
+  std::vector<std::vector<hybrid::FrequencyLoads>> loads;
+  for (const hybrid::MemberFrequencyShares& shares : recorder.database().frequencies) {
+    std::size_t f = raos.omega.size();
+    for (std::size_t k = 0; k < raos.omega.size(); ++k) {
+      if (std::abs(raos.omega[k] - shares.omega) <= 1e-9 * shares.omega) f = k;
+    }
+    std::vector<hybrid::FrequencyLoads> per_heading;
+    for (std::size_t b = 0; b < recorder.database().heading_deg.size(); ++b) {
+      const bem::Vec6c* motions = f < raos.omega.size() && b < raos.headings.size() ? &raos.headings[b].rao[f] : nullptr;
+      const std::vector<bem::Vec6c> group = hybrid::group_loads(shares, b, motions);
+      per_heading.push_back(hybrid::member_loads(shares, group, recorder.axes(), env, ref, recorder.database().heading_deg[b]));
+    }
+    loads.push_back(std::move(per_heading));
+  }
+  io::write_member_loads(dir, loads, recorder.database().heading_deg);
+}
+
 /// The whole analysis of `model` into `out`. Throws InputError for bad input (one line).
 int analyse_model(AnalysisRun& run, const std::string& model_path, const std::string& out, int threads) {
   const auto start = std::chrono::steady_clock::now();
@@ -233,9 +259,19 @@ int analyse_model(AnalysisRun& run, const std::string& model_path, const std::st
   env.depth = environment.depth;
 
   stage = std::chrono::steady_clock::now();
-  if (const int status = solve_mesh(solve, run.meshed.mesh, env, 1.0, run.meshed.mesh.name, &run.hydro); status != 0) {
+  // The hybrid step rides along the solve: each frequency lumped per member as it is solved.
+  HybridRecorder recorder(run.meshed, env, ref, solve.heading_deg, out, false);
+  if (const int status = solve_mesh(solve, run.meshed.mesh, env, 1.0, run.meshed.mesh.name, &run.hydro,
+                                    [&](const bem::FrequencyResult& result) { recorder(result); });
+      status != 0) {
     return status;
   }
+  // The motion solver takes the body assembled from the member terms (panelled shares, the
+  // Morison-only members' inertia, the model's load factors by category); the Morison elements
+  // then carry drag only, their inertia being in the assembly.
+  run.hydro = hybrid::assemble_from_members(run.hydro, recorder.database(),
+                                            hybrid::excitation_load_factors(run.meshed.expanded));
+  for (motion::MorisonElement& element : run.motion_model.morison) element.inertia = false;
   run.bem_seconds = seconds_since(stage);
 
   stage = std::chrono::steady_clock::now();
@@ -260,6 +296,7 @@ int analyse_model(AnalysisRun& run, const std::string& model_path, const std::st
   io::write_tether_modes_csv(dir / "tether_modes.csv", run.result.tether_modes);
   io::write_raos_csv(dir / "raos.csv", run.result.raos);
   io::write_wamit_raos(dir / (run.meshed.mesh.name + ".4"), run.result.raos);
+  write_member_loads(recorder, run, env, ref, dir / "member_loads");
   run.write_seconds = seconds_since(stage);
   print_summary(run);
   stage = std::chrono::steady_clock::now();

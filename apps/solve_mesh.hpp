@@ -7,15 +7,22 @@
 #include "bem/results.hpp"
 #include "mesher/panel_mesh.hpp"
 
+#include <functional>
 #include <string>
 
 namespace tethys::cli {
+
+/// Called with each frequency's result as soon as it is solved, while it still holds its panel
+/// potentials (the hybrid step lumps them per member); may throw InputError or std::exception,
+/// which end the run like the solver's own errors.
+using FrequencyHook = std::function<void(const bem::FrequencyResult&)>;
 
 /// Returns the exit status (0, 2 bad input, 1 failure, 3 the TETHYS_STOP_AFTER test hook); bad
 /// input and failures are said in one line on standard error. On success, and when
 /// `result_database` is given, it receives the results (without the panel potentials).
 /// options.mesh is only recorded (NAME.run.json); options.lid turns irregular-frequency removal on.
 int solve_mesh(const SolveOptions& options, const PanelMesh& mesh, const bem::Environment& environment, double ulen,
-               const std::string& name, bem::HydroDatabase* result_database = nullptr);
+               const std::string& name, bem::HydroDatabase* result_database = nullptr,
+               const FrequencyHook& on_frequency = {});
 
 }  // namespace tethys::cli

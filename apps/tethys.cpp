@@ -3,6 +3,7 @@
 #include "apps/cli_options.hpp"
 #include "apps/command_analyse.hpp"
 #include "apps/command_mesh.hpp"
+#include "apps/command_solve_model.hpp"
 #include "apps/second_order_outputs.hpp"
 #include "apps/solve_mesh.hpp"
 
@@ -177,6 +178,7 @@ io::RunSettings run_settings(const cli::SolveOptions& options, const PanelMesh& 
 }
 
 int solve(const cli::SolveOptions& options) {
+  if (!options.model.empty()) return cli::solve_model(options);
 
   io::MeshFile file;
   try {
@@ -218,7 +220,7 @@ int solve(const cli::SolveOptions& options) {
 namespace tethys::cli {
 
 int solve_mesh(const SolveOptions& options, const PanelMesh& mesh, const bem::Environment& environment, double ulen,
-               const std::string& name, bem::HydroDatabase* result_database) {
+               const std::string& name, bem::HydroDatabase* result_database, const FrequencyHook& on_frequency) {
   const std::size_t n = mesh.size();
   const bem::SymmetryPlanes planes = symmetry_planes(options.symmetry, mesh);
   Progress* progress = nullptr;
@@ -306,6 +308,7 @@ int solve_mesh(const SolveOptions& options, const PanelMesh& mesh, const bem::En
       const bem::HealthReport report = bem::check_health(result, mesh, environment, solver_options.reference_point, limits);
       health.write(report);
       checkpoint.write(result);
+      if (on_frequency) on_frequency(result);
       if (vtp_index && k == *vtp_index) {
         io::write_pressure_vtp(mesh, result, options.heading_deg, environment.rho, (out / (name + "_pressure.vtp")).string());
       }

@@ -3,7 +3,7 @@ include(GoogleTest)
 file(GLOB TETHYS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(tethys_tests ${TETHYS_TEST_SOURCES})
 target_include_directories(tethys_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tethys_tests PRIVATE tethys_cli tethys_io tethys_motion tethys_bem tethys_mesher GTest::gtest_main)
+target_link_libraries(tethys_tests PRIVATE tethys_cli tethys_io tethys_motion tethys_hybrid tethys_bem tethys_mesher GTest::gtest_main)
 target_compile_definitions(tethys_tests PRIVATE TETHYS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            TETHYS_BINARY="$<TARGET_FILE:tethys>")
 add_dependencies(tethys_tests tethys)

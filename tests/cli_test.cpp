@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -127,7 +128,8 @@ TEST(CliParse, ValueErrors) {
 }
 
 TEST(CliParse, MissingAndRepeated) {
-  EXPECT_EQ(parse_error({"solve", "--out", "d"}), "solve needs --mesh FILE (the panel mesh: .gdf, .dat, .stl, ...)");
+  EXPECT_EQ(parse_error({"solve", "--out", "d"}),
+            "solve needs a model MODEL.yaml or --mesh FILE (the panel mesh: .gdf, .dat, .stl, ...)");
   EXPECT_EQ(parse_error({"solve", "--mesh", "a.gdf"}), "solve needs --out DIR (where the WAMIT files go)");
   EXPECT_EQ(parse_error({"solve", "--out", "d", "--mesh"}), "--mesh needs a value");
   EXPECT_EQ(parse_error({"solve", "--mesh", "--out", "d"}), "--mesh needs a value") << "a flag is not a value";
@@ -154,10 +156,15 @@ TEST(CliParse, UnknownFlagsAndCommandsWithHints) {
 }
 
 TEST(CliParse, ModelFileAndPositionals) {
-  EXPECT_EQ(parse_error({"solve", "issc_tlp.yaml", "--out", "d"}),
-            "model files (.yaml) come with the mesher; use --mesh FILE for now");
+  const Invocation model = parse({"solve", "issc_tlp.yaml", "--out", "d", "--depth", "300"});
+  EXPECT_EQ(model.solve.model, "issc_tlp.yaml");
+  EXPECT_TRUE(model.solve.mesh.empty());
+  EXPECT_EQ(model.solve.given, (std::set<std::string>{"--out", "--depth"}));
+  EXPECT_EQ(parse_error({"solve", "a.yaml", "--mesh", "b.gdf", "--out", "d"}),
+            "solve takes a model (a.yaml) or --mesh FILE, not both");
+  EXPECT_EQ(parse_error({"solve", "a.yaml", "b.yml", "--out", "d"}), "solve takes one model (got a.yaml and b.yml)");
   EXPECT_EQ(parse_error({"solve", "body.gdf", "--out", "d"}),
-            "unexpected argument 'body.gdf' (give the mesh as --mesh FILE)");
+            "unexpected argument 'body.gdf' (give a model MODEL.yaml or the mesh as --mesh FILE)");
 }
 
 TEST(CliParse, HelpVersionAndLaterCommands) {
@@ -240,12 +247,12 @@ TEST(CliRun, BadArgumentsGiveOneLineAndStatus2) {
   expect_one_line_error("", "no command given");
   expect_one_line_error("frobnicate", "unknown command 'frobnicate'");
   expect_one_line_error("solve --mesh a.gdf --out d --omgea 1", "did you mean '--omega'?");
-  expect_one_line_error("solve --out d", "solve needs --mesh FILE");
+  expect_one_line_error("solve --out d", "solve needs a model MODEL.yaml or --mesh FILE");
   expect_one_line_error("solve --mesh a.gdf", "solve needs --out DIR");
   expect_one_line_error("solve --mesh a.gdf --out d --omega 2:1:0.1", "FROM <= TO");
   expect_one_line_error("solve --mesh a.gdf --out d --rho -1", "--rho must be > 0");
   expect_one_line_error("solve --mesh a.gdf --out d --heading", "--heading needs a value");
-  expect_one_line_error("solve model.yaml --out d", "model files (.yaml) come with the mesher");
+  expect_one_line_error("solve no_such_model.yaml --out d", "no_such_model.yaml");
 }
 
 // analyse and demo run end to end in tests/analyse_test.cpp; here only their flag errors.

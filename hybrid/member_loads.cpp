@@ -1,0 +1,112 @@
+#include "hybrid/member_loads.hpp"
+
+#include <map>
+
+namespace tethys::hybrid {
+
+namespace {
+
+using cdouble = std::complex<double>;
+
+const MemberAxis* find_axis(const std::vector<MemberAxis>& axes, int member) {
+  for (const MemberAxis& axis : axes) {
+    if (axis.id == member) return &axis;
+  }
+  return nullptr;
+}
+
+Vec3c cross(const Vec3& r, const Vec3c& f) { return r.cast<cdouble>().cross(f); }
+
+}  // namespace
+
+std::vector<Vec6c> group_loads(const MemberFrequencyShares& shares, std::size_t heading, const Vec6c* motions) {
+  std::vector<Vec6c> out;
+  const double w = shares.omega;
+  for (const MemberShare& g : shares.groups) {
+    Vec6c load = g.excitation.at(heading);
+    // Radiation force of a motion ξ e^{iωt}: −(−ω² A + iω B) ξ.
+    if (motions) load += (w * w * g.added_mass.cast<cdouble>() - cdouble(0, w) * g.radiation_damping.cast<cdouble>()) * *motions;
+    out.push_back(load);
+  }
+  return out;
+}
+
+FrequencyLoads member_loads(const MemberFrequencyShares& shares, const std::vector<Vec6c>& loads,
+                            const std::vector<MemberAxis>& axes, const bem::Environment& environment,
+                            const Vec3& reference_point, double heading_deg) {
+  FrequencyLoads out;
+  out.omega = shares.omega;
+  out.heading_deg = heading_deg;
+  std::map<int, std::size_t> member_slot;
+  std::map<std::string, std::size_t> joint_slot;
+  const auto joint = [&](const std::string& id, const Vec3& position) -> JointLoad& {
+    const auto [it, inserted] = joint_slot.emplace(id, out.joints.size());
+    if (inserted) {
+      JointLoad j;
+      j.joint = id;
+      j.position = position;
+      out.joints.push_back(j);
+    }
+    return out.joints[it->second];
+  };
+  // Member load points first (the wetted axis mid-point), so segments can be moved onto them.
+  for (const MemberShare& g : shares.groups) {
+    if (member_slot.count(g.member)) continue;
+    MemberLoad m;
+    m.member = g.member;
+    m.point = reference_point;
+    // The member's stretch: from the lowest to the highest of its groups' stretches.
+    bool found = false;
+    double t0 = 0, t1 = 0;
+    Vec3 a = reference_point, b = reference_point;
+    for (const MemberShare& h : shares.groups) {
+      if (h.member != g.member || !h.has_axis) continue;
+      if (!found || h.t_a < t0) { t0 = h.t_a; a = h.axis_a; }
+      if (!found || h.t_b > t1) { t1 = h.t_b; b = h.axis_b; }
+      found = true;
+    }
+    if (found) m.point = 0.5 * (a + b);
+    member_slot[g.member] = out.members.size();
+    out.members.push_back(m);
+  }
+  for (std::size_t k = 0; k < shares.groups.size(); ++k) {
+    const MemberShare& g = shares.groups[k];
+    const Vec6c& load = loads.at(k);
+    const Vec3 p = g.has_axis ? Vec3(0.5 * (g.axis_a + g.axis_b)) : reference_point;
+    const Vec3c force = load.head<3>();
+    const Vec3c correction = load.tail<3>() - cross(p - reference_point, force);  // moment about p
+    MemberLoad& m = out.members[member_slot.at(g.member)];
+    m.force += force;
+    m.moment += correction + cross(p - m.point, force);
+    const MemberAxis* axis = find_axis(axes, g.member);
+    if (!g.has_axis || !axis) {
+      JointLoad& j = joint("reference_point", reference_point);
+      j.force += force;
+      j.moment += correction + cross(p - reference_point, force);
+      continue;
+    }
+    // Split between the end joints at the point's fraction along the joint-to-joint line: the
+    // two parts have no moment about p; the correction is shared equally.
+    const Vec3 ja = axis->joint_a_position, jb = axis->joint_b_position;
+    const double span = (jb - ja).squaredNorm();
+    const double t = span > 0 ? (p - ja).dot(jb - ja) / span : 0.5;
+    JointLoad& a = joint(axis->joint_a, ja);
+    a.force += (1 - t) * force;
+    a.moment += 0.5 * correction;
+    JointLoad& b = joint(axis->joint_b, jb);
+    b.force += t * force;
+    b.moment += 0.5 * correction;
+  }
+  return out;
+}
+
+Vec6c joint_total(const FrequencyLoads& loads, const Vec3& reference_point) {
+  Vec6c total = Vec6c::Zero();
+  for (const JointLoad& j : loads.joints) {
+    total.head<3>() += j.force;
+    total.tail<3>() += j.moment + cross(j.position - reference_point, j.force);
+  }
+  return total;
+}
+
+}  // namespace tethys::hybrid
