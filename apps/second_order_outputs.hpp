@@ -62,6 +62,7 @@ inline SecondOrderOutputs::SecondOrderOutputs(const SolveOptions& options, const
       hull_(bem::hull_panels(mesh)),
       gradient_(hull_) {
   if (!options.field_points.empty()) field_points_ = io::read_field_points(options.field_points);
+  for (const auto& p : options.field_point_list) field_points_.emplace_back(p[0], p[1], p[2]);
   if (options.cog) {
     floating_ = true;
     cog_ = Vec3((*options.cog)[0], (*options.cog)[1], (*options.cog)[2]);

@@ -378,7 +378,7 @@ class Reader final {
   }
 
   SolveGrid solve(const YAML::Node& node) const {
-    keys(node, {"omega", "headings_deg"}, "solve");
+    keys(node, {"omega", "headings_deg", "field_points"}, "solve");
     SolveGrid grid;
     if (const YAML::Node& w = node["omega"]) {
       if (w.IsMap()) {
@@ -407,6 +407,15 @@ class Reader final {
         if (std::abs(grid.heading_deg[k]) > 360) {
           fail(h[k], "solve.headings_deg: " + shown(grid.heading_deg[k]) + " is outside -360..360 degrees");
         }
+      }
+    }
+    if (const YAML::Node& f = node["field_points"]) {
+      if (!f.IsSequence() || f.size() == 0) fail(f, "solve.field_points: a list of points [x, y, z] [m]");
+      for (std::size_t k = 0; k < f.size(); ++k) {
+        const std::string what = "solve.field_points[" + std::to_string(k + 1) + "]";
+        const Vec3 p = point(f[k], what);
+        if (p.z() > 0) fail(f[k], what + ": above the free surface (z = " + shown(p.z()) + " > 0)");
+        grid.field_points.push_back(p);
       }
     }
     return grid;

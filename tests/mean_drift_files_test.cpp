@@ -2,6 +2,7 @@
 // Aranha's wave-drift damping against a drift table with known derivatives.
 #include "bem/wave_drift_damping.hpp"
 #include "io/field_point_reader.hpp"
+#include "io/model_reader.hpp"
 #include "io/wamit_drift_reader.hpp"
 #include "io/wamit_writer.hpp"
 #include "mesher/errors.hpp"
@@ -145,6 +146,27 @@ TEST(WaveDriftDamping, AranhaFormulaOnAKnownDriftTable) {
     }
   }
   EXPECT_THROW((void)bem::wave_drift_damping({0.5}, heading, {drift[0]}, g), std::invalid_argument);
+}
+
+// A model's solve.field_points are read in order; a point above the surface is refused naming it.
+TEST(MeanDriftFiles, ModelFieldPointsAreReadAndAPointAboveTheSurfaceRefused) {
+  const fs::path dir = scratch("model");
+  const std::string body = "name: column\n"
+                           "joints:\n  - {id: a, x: 0, y: 0, z: -1.5}\n  - {id: b, x: 0, y: 0, z: 0.5}\n"
+                           "members:\n  - {id: 1, joints: [a, b], section: {shape: circular, diameter: 2.0}, ends: [closed, open]}\n";
+  std::ofstream(dir / "good.yaml") << body << "solve:\n  omega: [1.0]\n  field_points: [[5, 0, 0], [0, 4, -1.5]]\n";
+  const SpaceFrameModel model = io::read_model((dir / "good.yaml").string());
+  ASSERT_TRUE(model.solve.has_value());
+  ASSERT_EQ(model.solve->field_points.size(), 2u);
+  EXPECT_EQ(model.solve->field_points[1], Vec3(0, 4, -1.5));
+  std::ofstream(dir / "above.yaml") << body << "solve:\n  omega: [1.0]\n  field_points: [[5, 0, 0], [0, 4, 0.5]]\n";
+  try {
+    (void)io::read_model((dir / "above.yaml").string());
+    ADD_FAILURE() << "a field point above the surface was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("solve.field_points[2]: above the free surface"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace
