@@ -5,6 +5,7 @@
 #include <array>
 #include <limits>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,8 @@ struct Symmetry {
 
 /// `tethys solve` flags after parsing; every value already checked for range.
 struct SolveOptions {
-  std::string mesh;                 ///< --mesh FILE (required)
+  std::string model;                ///< MODEL.yaml (meshed by the mesher), or
+  std::string mesh;                 ///< --mesh FILE (one of the two is required)
   std::string out;                  ///< --out DIR (required)
   std::vector<double> omega;        ///< wave frequencies [rad/s], > 0, in the order given
   std::vector<double> heading_deg{0.0};  ///< wave headings [deg] (direction of propagation), |β| <= 360
@@ -34,6 +36,9 @@ struct SolveOptions {
   bool resume{false};               ///< --resume: continue the interrupted run in --out
   std::optional<Symmetry> symmetry; ///< --symmetry; unset: none asked for
   std::array<double, 3> reference_point{0.0, 0.0, 0.0};  ///< --ref X,Y,Z [m]
+  /// --vtp-omega W|first: write NAME_pressure.vtp (panel pressures for ParaView) at the solved
+  /// frequency nearest W [rad/s]; 0 stands for `first`, the first frequency; unset: no file.
+  std::optional<double> vtp_omega;
   /// --cog X,Y,Z [m]: the freely floating body is the hydrostatic-equilibrium one (mass ρV) with
   /// this centre of gravity; unset: drift and field points of the fixed body only.
   std::optional<std::array<double, 3>> cog;
@@ -41,9 +46,8 @@ struct SolveOptions {
   std::string field_points;                      ///< --field-points FILE.csv; empty: none
   /// More field points [m] (a model's solve.field_points), after those of the file.
   std::vector<std::array<double, 3>> field_point_list;
-  /// --vtp-omega W|first: write NAME_pressure.vtp (panel pressures for ParaView) at the solved
-  /// frequency nearest W [rad/s]; 0 stands for `first`, the first frequency; unset: no file.
-  std::optional<double> vtp_omega;
+  /// The flags given on the command line ("--depth", ...): with a model, these override its values.
+  std::set<std::string> given;
 };
 
 /// What the command line asks for. `topic` is the subcommand whose help was asked

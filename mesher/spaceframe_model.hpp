@@ -6,6 +6,7 @@
 
 #include <array>
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -94,6 +95,11 @@ struct Member {
   std::optional<MorisonCoefficients> morison;
   PanellingControls panelling;
   SourceLocation source;
+  /// Segments along the wetted axis over which the hybrid step lumps the panel results (Morison
+  /// form per segment); unset = 1. Graded toward the free surface by the panelling growth ratio.
+  std::optional<int> segments;
+  /// Load category (free text, e.g. "column", "pontoon") for the model's excitation load factors.
+  std::string category;
   /// Id of the member this one is the mirror image of (set by `expand_symmetry`; 0 = an original).
   int mirror_of{0};
   /// "the model's name" for messages: "member 3 (pontoon_x)".
@@ -155,6 +161,9 @@ struct SpaceFrameModel {
   std::optional<MassProperties> mass;
   std::vector<Tether> tethers;
   std::optional<SolveGrid> solve;
+  /// Excitation load factors by member category (ULS factors on the wave loads); a member whose
+  /// category is not listed gets 1.
+  std::map<std::string, double> load_factors;
   std::string source_file;         ///< the file it was read from ("" for models built in code)
 
   [[nodiscard]] const Joint* find_joint(const std::string& id) const;
