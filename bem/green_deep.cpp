@@ -96,17 +96,6 @@ class DeepWaterGreen final : public WaveGreenFunction {
 
 }  // namespace
 
-WavePart deep_water_wave_part(double K, const DeepWaterIntegral& d, double decay_j0, double decay_j1) {
-  const double K2 = K * K;
-  WavePart w;
-  w.value = {2 * K * d.f, -2 * pi * K * decay_j0};
-  w.d_dR = {2 * K2 * d.f_X, 2 * pi * K2 * decay_j1};
-  // ∂/∂z = −K ∂/∂Y on both parts.
-  w.d_dz = {-2 * K2 * d.f_Y, -2 * pi * K2 * decay_j0};
-  w.d_dzeta = w.d_dz;
-  return w;
-}
-
 DeepWaterIntegral deep_water_integral(double X, double Y) {
   DeepWaterIntegral d{};
   const double r = std::sqrt(X * X + Y * Y);

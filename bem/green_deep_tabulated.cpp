@@ -4,14 +4,17 @@
 //
 // Regions in (X, Y) = (K R, −K(z+ζ)), r = √(X² + Y²):
 //   r < 1e-4          exact evaluation (rare: coincident points at very low frequency);
-//   1e-4 <= r < 2     polar table in (ln r, atan2(Y, X)): the log singularity at r = 0 becomes
-//                     linear in ln r, so cubic interpolation stays accurate; r·∂f/∂X is tabulated;
+//   1e-4 <= r < 2     polar table in (ln r, u = Y/r): the log singularity at r = 0 becomes linear in
+//                     ln r, so cubic interpolation stays accurate. f is even in X (J0(uX)), hence a
+//                     smooth function of X² = r²(1 − u²) and of u; the odd quantities are tabulated
+//                     as r² ∂f/∂X / X and e^{−Y}J1(X)/X, smooth in u up to the axis u = 1. (The
+//                     angle atan2(Y, X) served before: u costs a division instead of ~40 ns.)
 //   2 <= r < 24       Cartesian table, spacing 0.04;
 //   r >= 24           f = −π e^{−Y} Y0(X) − Σ_n n! P_n(Y/r)/r^{n+1} (Newman 1985 eq. 16; the
 //                     non-oscillating series from expanding 1/(u−1) about u = 0), n <= 16.
-// Each table holds f, ∂f/∂X (or r ∂f/∂X), e^{−Y}J0(X) and e^{−Y}J1(X), interpolated with 4×4-point
-// Lagrange (cubic) stencils; ∂f/∂Y = −f − 1/r exactly. Accuracy against the exact evaluation is
-// checked in tests/green_function_test.cpp (DeepWaterTable*).
+// Each node holds four values (one 4-wide vector, so a 4×4 cubic Lagrange stencil is 16 vector
+// multiply-adds); ∂f/∂Y = −f − 1/r exactly. Accuracy against the exact evaluation is checked in
+// tests/green_function_test.cpp (DeepWaterTable*).
 #include "bem/green_function.hpp"
 #include "bem/special_functions.hpp"
 
@@ -29,13 +32,12 @@ constexpr double r_exact = 1e-4, r_polar = 2.0, r_table = 24.0;
 constexpr double cart_step = 0.04;
 constexpr int cart_n = static_cast<int>(r_table / cart_step) + 4;  // nodes per axis, with a margin
 constexpr double rho_min = -9.3, rho_max = 0.75;                    // ln r range of the polar table
-constexpr int polar_nr = 503, polar_nt = 97;
+constexpr int polar_nr = 503, polar_nu = 129;
 constexpr double rho_step = (rho_max - rho_min) / (polar_nr - 1);
-constexpr double theta_step = 0.5 * pi / (polar_nt - 1);
+constexpr double u_step = 1.0 / (polar_nu - 1);
 
-struct Node {
-  double f, fx, ej0, ej1;
-};
+// (f, ∂f/∂X or r²∂f/∂X/X, e^{−Y}J0(X), e^{−Y}J1(X) or e^{−Y}J1(X)/X) at one node.
+typedef double Node __attribute__((vector_size(32)));
 
 // Cubic Lagrange weights for the 4 nodes at offsets −1, 0, 1, 2 around t ∈ [0, 1).
 inline void cubic_weights(double t, double w[4]) {
@@ -48,30 +50,37 @@ inline void cubic_weights(double t, double w[4]) {
 
 struct Tables {
   std::vector<Node> cart;   // cart_n × cart_n, X fastest
-  std::vector<Node> polar;  // polar_nr × polar_nt, theta fastest
-  Tables() : cart(static_cast<std::size_t>(cart_n) * cart_n), polar(static_cast<std::size_t>(polar_nr) * polar_nt) {
+  std::vector<Node> polar;  // polar_nr × polar_nu, u fastest
+  Tables() : cart(static_cast<std::size_t>(cart_n) * cart_n), polar(static_cast<std::size_t>(polar_nr) * polar_nu) {
 #pragma omp parallel for schedule(dynamic, 4)
     for (int iy = 0; iy < cart_n; ++iy) {
       for (int ix = 0; ix < cart_n; ++ix) {
         const double X = ix * cart_step, Y = iy * cart_step;
         Node& n = cart[static_cast<std::size_t>(iy) * cart_n + ix];
         if (std::hypot(X, Y) < 1.0) {  // never used by a stencil (the polar table covers r < 2)
-          n = {0, 0, 0, 0};
+          n = Node{0, 0, 0, 0};
           continue;
         }
         const DeepWaterIntegral d = deep_water_integral(X, Y);
-        n = {d.f, d.f_X, std::exp(-Y) * bessel_j0(X), std::exp(-Y) * bessel_j1(X)};
+        n = Node{d.f, d.f_X, std::exp(-Y) * bessel_j0(X), std::exp(-Y) * bessel_j1(X)};
       }
     }
 #pragma omp parallel for schedule(dynamic, 4)
     for (int ir = 0; ir < polar_nr; ++ir) {
       const double r = std::exp(rho_min + ir * rho_step);
-      for (int it = 0; it < polar_nt; ++it) {
-        const double theta = std::min(0.5 * pi, it * theta_step);
-        const double X = r * std::cos(theta), Y = r * std::sin(theta);
-        const DeepWaterIntegral d = deep_water_integral(std::max(X, 0.0), Y);
-        polar[static_cast<std::size_t>(ir) * polar_nt + it] = {d.f, r * d.f_X, std::exp(-Y) * bessel_j0(X),
-                                                               std::exp(-Y) * bessel_j1(X)};
+      for (int iu = 0; iu < polar_nu; ++iu) {
+        const double u = std::min(1.0, iu * u_step);
+        const double X = r * std::sqrt(std::max(0.0, 1 - u * u)), Y = r * u;
+        const DeepWaterIntegral d = deep_water_integral(X, Y);
+        const double decay = std::exp(-Y);
+        Node& n = polar[static_cast<std::size_t>(ir) * polar_nu + iu];
+        if (X > 0) {
+          n = Node{d.f, r * r * d.f_X / X, decay * bessel_j0(X), decay * bessel_j1(X) / X};
+        } else {
+          // On the axis: f is axisymmetric harmonic, so ∂f/∂X / X → f_XX = −f_YY/2, and
+          // f_YY = f + 1/Y + 1/Y² there (from f_Y = −f − 1/r); J1(X)/X → 1/2.
+          n = Node{d.f, -0.5 * (Y * Y * d.f + Y + 1), decay * bessel_j0(0.0), 0.5 * decay};
+        }
       }
     }
   }
@@ -83,7 +92,7 @@ const Tables& tables() {
 }
 
 // Interpolates a table at fractional index (u, v) with u along the fast axis.
-inline Node interpolate(const std::vector<Node>& table, int n_fast, int n_slow, double u, double v) {
+[[gnu::always_inline]] inline Node interpolate(const Node* table, int n_fast, int n_slow, double u, double v) {
   int iu = static_cast<int>(u), iv = static_cast<int>(v);
   iu = std::clamp(iu, 1, n_fast - 3);
   iv = std::clamp(iv, 1, n_slow - 3);
@@ -92,24 +101,19 @@ inline Node interpolate(const std::vector<Node>& table, int n_fast, int n_slow, 
   cubic_weights(v - iv, wv);
   Node out{0, 0, 0, 0};
   for (int b = 0; b < 4; ++b) {
-    const Node* row = &table[static_cast<std::size_t>(iv - 1 + b) * n_fast + (iu - 1)];
-    double f = 0, fx = 0, e0 = 0, e1 = 0;
-    for (int a = 0; a < 4; ++a) {
-      f += wu[a] * row[a].f;
-      fx += wu[a] * row[a].fx;
-      e0 += wu[a] * row[a].ej0;
-      e1 += wu[a] * row[a].ej1;
-    }
-    out.f += wv[b] * f;
-    out.fx += wv[b] * fx;
-    out.ej0 += wv[b] * e0;
-    out.ej1 += wv[b] * e1;
+    const Node* row = table + static_cast<std::size_t>(iv - 1 + b) * n_fast + (iu - 1);
+    const Node line = wu[0] * row[0] + wu[1] * row[1] + wu[2] * row[2] + wu[3] * row[3];
+    out += wv[b] * line;
   }
   return out;
 }
 
+struct Values {
+  double f, fx, ej0, ej1;
+};
+
 // Far field: Legendre recurrences for P_n(u) and P'_{n+1}(u) give f and ∂f/∂X of the series.
-Node far_field(double X, double Y, double r) {
+Values far_field(double X, double Y, double r) {
   const double u = Y / r, inv = 1.0 / r;
   double p_prev = 1.0, p = u;           // P_0, P_1
   double dp_prev = 0.0, dp = 1.0;       // P_0', P_1'
@@ -129,7 +133,7 @@ Node far_field(double X, double Y, double r) {
     dp_prev = dp, dp = dp_next;
     if (std::abs(term) < 1e-17 * std::abs(series)) break;
   }
-  Node out{-series, -series_x, 0, 0};
+  Values out{-series, -series_x, 0, 0};
   // The oscillating part −π e^{−Y} Y0(X) belongs to the expansion for large X only; near the axis
   // (X < 8, hence Y > 22.6 here) the true e^{−Y} part is bounded and below 1e−9 relative.
   if (X >= 8.0 && Y < 36.0) {
@@ -143,28 +147,43 @@ Node far_field(double X, double Y, double r) {
 }
 
 // f, ∂f/∂X, e^{−Y}J0, e^{−Y}J1 at (X, Y) by region.
-inline Node evaluate_node(double X, double Y) {
-  const double r = std::sqrt(X * X + Y * Y);
+[[gnu::always_inline]] inline Values evaluate_node(const Tables& t, double X, double Y) {
+  const double r2 = X * X + Y * Y, r = std::sqrt(r2);
   if (r >= r_table) return far_field(X, Y, r);
-  const Tables& t = tables();
-  if (r >= r_polar) return interpolate(t.cart, cart_n, cart_n, X / cart_step, Y / cart_step);
+  if (r >= r_polar) {
+    const Node n = interpolate(t.cart.data(), cart_n, cart_n, X * (1 / cart_step), Y * (1 / cart_step));
+    return {n[0], n[1], n[2], n[3]};
+  }
   if (r >= r_exact) {
-    Node n = interpolate(t.polar, polar_nt, polar_nr, std::atan2(Y, X) / theta_step, (std::log(r) - rho_min) / rho_step);
-    n.fx /= r;
-    return n;
+    const double inv_r = 1 / r;
+    const Node n = interpolate(t.polar.data(), polar_nu, polar_nr, Y * inv_r * (1 / u_step), (std::log(r) - rho_min) * (1 / rho_step));
+    return {n[0], n[1] * X * inv_r * inv_r, n[2], n[3] * X};
   }
   const DeepWaterIntegral d = deep_water_integral(X, Y);
   return {d.f, d.f_X, std::exp(-Y) * bessel_j0(X), std::exp(-Y) * bessel_j1(X)};
 }
 
+[[gnu::always_inline]] inline WavePart wave_part(const Tables& t, double K, double R, double z, double zeta) {
+  const double X = K * R, Y = -K * (z + zeta);
+  const Values n = evaluate_node(t, X, Y);
+  const DeepWaterIntegral d{n.f, n.fx, -n.f - 1.0 / std::sqrt(X * X + Y * Y)};
+  return deep_water_wave_part(K, d, n.ej0, n.ej1);
+}
+
+// The batch loop, compiled twice (AVX2 and baseline x86-64) and chosen at load time: the 4-wide
+// node vectors are one AVX register each.
+[[gnu::target_clones("arch=haswell", "default")]]
+void wave_part_many(double K, std::size_t count, const double* R, const double* z, const double* zeta, WavePart* out) {
+  const Tables& t = tables();
+  for (std::size_t i = 0; i < count; ++i) out[i] = wave_part(t, K, R[i], z[i], zeta[i]);
+}
+
 class TabulatedDeepWaterGreen final : public WaveGreenFunction {
  public:
   explicit TabulatedDeepWaterGreen(double K) : K_(K) { (void)tables(); }
-  WavePart evaluate(double R, double z, double zeta) const override {
-    const double X = K_ * R, Y = -K_ * (z + zeta);
-    const Node n = evaluate_node(X, Y);
-    const DeepWaterIntegral d{n.f, n.fx, -n.f - 1.0 / std::sqrt(X * X + Y * Y)};
-    return deep_water_wave_part(K_, d, n.ej0, n.ej1);
+  WavePart evaluate(double R, double z, double zeta) const override { return wave_part(tables(), K_, R, z, zeta); }
+  void evaluate_many(std::size_t count, const double* R, const double* z, const double* zeta, WavePart* out) const override {
+    wave_part_many(K_, count, R, z, zeta, out);
   }
   bool has_seabed_image() const override { return false; }
   double wavenumber() const override { return K_; }
@@ -176,7 +195,7 @@ class TabulatedDeepWaterGreen final : public WaveGreenFunction {
 }  // namespace
 
 DeepWaterIntegral deep_water_integral_fast(double X, double Y) {
-  const Node n = evaluate_node(X, Y);
+  const Values n = evaluate_node(tables(), X, Y);
   return {n.f, n.fx, -n.f - 1.0 / std::sqrt(X * X + Y * Y)};
 }
 

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <complex>
+#include <cstddef>
 #include <memory>
 
 namespace tethys::bem {
@@ -28,6 +29,12 @@ class WaveGreenFunction {
   virtual ~WaveGreenFunction() = default;
   /// R >= 0, z <= 0, ζ <= 0 [m], not both on the free surface at R = 0.
   [[nodiscard]] virtual WavePart evaluate(double R, double z, double zeta) const = 0;
+  /// The same for `count` points at once, out[i] = evaluate(R[i], z[i], zeta[i]): one virtual
+  /// call per batch instead of per point (the solver's assembly calls this; the tabulated kernels
+  /// override it with an inlined loop).
+  virtual void evaluate_many(std::size_t count, const double* R, const double* z, const double* zeta, WavePart* out) const {
+    for (std::size_t i = 0; i < count; ++i) out[i] = evaluate(R[i], z[i], zeta[i]);
+  }
   /// True when G has the sea-bed image term 1/r'' (finite depth).
   [[nodiscard]] virtual bool has_seabed_image() const = 0;
   /// Wavenumber k of the propagating mode [1/m] (ω² = g k tanh k h).
@@ -43,7 +50,18 @@ struct DeepWaterIntegral {
 
 /// The dimensional deep-water wave part at K from f and its derivatives and e^{−Y}J0(X),
 /// e^{−Y}J1(X): G = 2K f − 2πiK e^{−Y}J0, ∂/∂R = K ∂/∂X, ∂/∂z = ∂/∂ζ = −K ∂/∂Y.
-[[nodiscard]] WavePart deep_water_wave_part(double K, const DeepWaterIntegral& d, double decay_j0, double decay_j1);
+/// Inline: the tabulated kernels call it once per point.
+[[nodiscard]] inline WavePart deep_water_wave_part(double K, const DeepWaterIntegral& d, double decay_j0, double decay_j1) {
+  constexpr double two_pi = 6.283185307179586476925286766559;
+  const double K2 = K * K;
+  WavePart w;
+  w.value = {2 * K * d.f, -two_pi * K * decay_j0};
+  w.d_dR = {2 * K2 * d.f_X, two_pi * K2 * decay_j1};
+  // ∂/∂z = −K ∂/∂Y on both parts.
+  w.d_dz = {-2 * K2 * d.f_Y, -two_pi * K2 * decay_j0};
+  w.d_dzeta = w.d_dz;
+  return w;
+}
 /// The same from the process-wide tables (bem/green_deep_tabulated.cpp): about 1e-7 accurate and
 /// some 30 times faster; the first call builds the tables (~0.1 s on 2 cores).
 [[nodiscard]] DeepWaterIntegral deep_water_integral_fast(double X, double Y);

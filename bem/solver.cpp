@@ -7,13 +7,15 @@
 // potential, hence the pressure, without the extra differentiation of a source formulation.
 //
 // Rankine terms (1/r, images) are integrated exactly and built once per mesh; the wave part is
-// integrated by Gauss quadrature (9 points when the panel is close to the field point's free-surface
-// image, where the wave part is log-singular, else the centroid), rebuilt per frequency. One LU
-// (LAPACK zgetrf) serves the 6 radiation modes and all headings.
+// integrated by Gauss quadrature (n × n points when the panel is close to the field point's
+// free-surface image, where the wave part is log-singular, else the centroid), rebuilt per
+// frequency (bem/influence_matrices.cpp). One LU (LAPACK zgetrf) serves the 6 radiation modes and
+// all headings.
 #include "bem/solver.hpp"
 
 #include "bem/green_function.hpp"
 #include "bem/incident_wave.hpp"
+#include "bem/influence_matrices.hpp"
 #include "bem/lid_points.hpp"
 #include "bem/rankine.hpp"
 #include "mesher/errors.hpp"
@@ -40,8 +42,8 @@ namespace {
 constexpr double pi = std::numbers::pi;
 using cdouble = std::complex<double>;
 
-// Wave-part quadrature: 3×3 Gauss points when the field point is within this many panel diameters
-// of the panel's free-surface image (log singularity of the wave part at r' = 0), else 1 point.
+// Field points' wave-part quadrature: 3×3 Gauss points when the point is within this many panel
+// diameters of the panel's free-surface image (log singularity of the wave part at r' = 0), else 1.
 constexpr double near_image_diameters = 3.0;
 
 // Refuses a solve whose matrices would not fit in the memory this machine has available.
@@ -67,14 +69,8 @@ void check_memory(std::size_t bytes) {
 // Planes of symmetry split the problem (the reflection-group decomposition used by WAMIT for
 // ISX/ISY, WAMIT User Manual §3.4): with the reflection group {I, Mx, My, MxMy} of order n, a field on
 // the full mesh is the sum of n parity components φ_p(o·b) = χ_p(o) φ_p(b) over the base panels b,
-// each solving its own system of N/n unknowns with influences Σ_o χ_p(o) M(i, o·j).
-struct SymmetryGroup {
-  int order{1};                              // 1, 2 or 4 operations
-  std::array<std::array<int, 2>, 4> sign{};  // (sx, sy) of operation o
-  std::array<std::array<double, 4>, 4> character{};  // χ_p(o)
-  std::vector<int> base;                     // base panel indices in the full mesh
-  std::vector<std::array<int, 4>> image;     // image[b][o]: full index of o applied to base b
-};
+// each solving its own system of N/n unknowns with influences Σ_o χ_p(o) M(i, o·j)
+// (SymmetryGroup, bem/influence_matrices.hpp).
 
 SymmetryGroup make_symmetry_group(const PanelMesh& mesh, SymmetryPlanes planes) {
   SymmetryGroup g;
@@ -188,86 +184,13 @@ struct BemSolver::Impl {
   std::size_t rows{0};                                     // nb + number of base lid points
   GreenExtent extent;                                      // where the wave kernel is evaluated
   std::vector<PanelEdges> edges, surface_image, seabed_image;
-  std::vector<std::vector<QuadraturePoint>> fine_points;   // 3×3 per panel
+  std::vector<std::vector<QuadraturePoint>> fine_points;   // 3×3 per panel (field points)
   std::vector<std::vector<QuadraturePoint>> force_points;  // 2×2 per panel (incident-wave integrals)
   Eigen::Matrix<double, Eigen::Dynamic, 6> normals;        // generalised normals n_j, N × 6
-  Eigen::MatrixXd rankine_source, rankine_dipole;          // frequency independent, rows × N
+  std::unique_ptr<InfluenceMatrices> influence;            // Rankine parts (once) + wave assembly
   std::vector<Eigen::MatrixXcd> lhs, source;               // per parity, rows × nb, allocated once
   std::vector<std::vector<lapack_int>> pivots;
-
-  void build_rankine();
-  void build_wave(const WaveGreenFunction& green);
 };
-
-void BemSolver::Impl::build_rankine() {
-  rankine_source.resize(rows, n);
-  rankine_dipole.resize(rows, n);
-  const bool finite = !env.infinite_depth();
-#pragma omp parallel for schedule(dynamic, 4)
-  for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t>(rows); ++b) {
-    const Vec3& x = collocation[b];
-    for (std::size_t j = 0; j < n; ++j) {
-      const RankineIntegrals direct = rankine_integrals(edges[j], x);
-      const RankineIntegrals image = rankine_integrals(surface_image[j], x);
-      double s = direct.source + image.source;
-      double d = direct.dipole + image.dipole;  // the self term's direct dipole is the principal value 0
-      if (finite) {
-        const RankineIntegrals bed = rankine_integrals(seabed_image[j], x);
-        s += bed.source;
-        d += bed.dipole;
-      }
-      rankine_source(b, j) = s;
-      rankine_dipole(b, j) = d;
-    }
-  }
-}
-
-void BemSolver::Impl::build_wave(const WaveGreenFunction& green) {
-  const int order = group.order;
-#pragma omp parallel for schedule(dynamic, 4)
-  for (std::ptrdiff_t bi = 0; bi < static_cast<std::ptrdiff_t>(rows); ++bi) {
-    const Vec3& x = collocation[bi];
-    for (std::size_t bj = 0; bj < nb; ++bj) {
-      std::array<cdouble, 4> s_par{}, d_par{};
-      for (int o = 0; o < order; ++o) {
-        const std::size_t j = static_cast<std::size_t>(group.image[bj][o]);
-        const Panel& p = mesh.panels[j];
-        const Vec3 image(p.centroid.x(), p.centroid.y(), -p.centroid.z());
-        const bool near = (x - image).norm() < near_image_diameters * p.diameter;
-        cdouble s = 0, d = 0;
-        auto add = [&](const Vec3& xi, double weight) {
-          const double dx = x.x() - xi.x(), dy = x.y() - xi.y();
-          const double R = std::sqrt(dx * dx + dy * dy);
-          const WavePart w = green.evaluate(R, x.z(), xi.z());
-          s += weight * w.value;
-          // n·∇_ξ G: ∂R/∂ξ_h = −(x − ξ)_h / R.
-          const double radial = R > 0 ? (p.normal.x() * dx + p.normal.y() * dy) / R : 0.0;
-          d += weight * (-w.d_dR * radial + w.d_dzeta * p.normal.z());
-        };
-        if (near) {
-          for (const QuadraturePoint& q : fine_points[j]) add(q.point, q.weight);
-        } else {
-          add(p.centroid, p.area);
-        }
-        s += rankine_source(bi, j);
-        d += rankine_dipole(bi, j);
-        for (int par = 0; par < order; ++par) {
-          s_par[par] += group.character[par][o] * s;
-          d_par[par] += group.character[par][o] * d;
-        }
-      }
-      for (int par = 0; par < order; ++par) {
-        source[par](bi, bj) = s_par[par];
-        lhs[par](bi, bj) = -d_par[par];
-      }
-    }
-    // Jump of the double layer: 2π on the body; 0 at lid points (inside the body, where the
-    // representation must vanish: the extended boundary condition).
-    if (bi < static_cast<std::ptrdiff_t>(nb)) {
-      for (int par = 0; par < order; ++par) lhs[par](bi, bi) += 2 * pi;
-    }
-  }
-}
 
 BemSolver::BemSolver(const PanelMesh& mesh, const Environment& environment, const SolverOptions& options)
     : impl_(std::make_unique<Impl>()) {
@@ -336,7 +259,8 @@ BemSolver::BemSolver(const PanelMesh& mesh, const Environment& environment, cons
     s.extent.min_z = zmin;
   }
   check_memory(required_memory(s.n, s.group.order) * s.rows / s.nb);
-  s.build_rankine();
+  s.influence = std::make_unique<InfluenceMatrices>(hull, s.group, s.collocation, s.edges, s.surface_image, s.seabed_image,
+                                                    options.wave_quadrature);
   s.lhs.assign(s.group.order, Eigen::MatrixXcd(s.rows, s.nb));
   s.source.assign(s.group.order, Eigen::MatrixXcd(s.rows, s.nb));
   s.pivots.assign(s.group.order, std::vector<lapack_int>(s.nb));
@@ -366,7 +290,7 @@ FrequencyResult BemSolver::solve(double omega, const std::vector<double>& headin
   const std::unique_ptr<WaveGreenFunction> green =
       s.env.infinite_depth() ? make_deep_water_green(K) : make_finite_depth_green(K, s.env.depth, s.extent);
   const double k = green->wavenumber();
-  s.build_wave(*green);
+  s.influence->assemble(*green, s.lhs, s.source);
   const auto t_assembled = std::chrono::steady_clock::now();
   double lu_seconds = 0;
 

@@ -3,6 +3,7 @@
 // build and one LU factorisation per frequency for all right-hand sides.
 #pragma once
 
+#include "bem/influence_matrices.hpp"
 #include "bem/results.hpp"
 #include "mesher/panel_mesh.hpp"
 
@@ -33,6 +34,9 @@ struct SolverOptions {
   /// panels' centroids (PanelKind::lid) or, without lid panels, at points generated inside the
   /// waterline; the over-determined system is solved by least squares (QR).
   bool remove_irregular_frequencies{false};
+  /// Near/far switch of the wave part's panel quadrature (the defaults hold A, B, X to 5e-4 of an
+  /// all-pairs 4 × 4 rule; tests/wave_quadrature_test.cpp).
+  WaveQuadrature wave_quadrature;
 };
 
 /// Potentials and free-surface elevation at field points in the fluid, per unit wave amplitude
