@@ -98,6 +98,11 @@ TEST(AnalyseRun, TinyTetheredCylinderEndToEnd) {
   EXPECT_GT(line_count(out / "tether_modes.csv"), 1u);
   EXPECT_EQ(first_line(out / "raos.csv").rfind("omega,heading_deg,dof,re,im", 0), 0u);
   EXPECT_GE(line_count(out / "raos.csv"), 1u + 4u * 6u);  // at least the 4 BEM frequencies x 6 dofs
+  // The hybrid step's files (docs/file_formats.md): member shares and the member/joint loads.
+  EXPECT_EQ(first_line(out / "members_A.csv"), "omega,member,i,j,added_mass");
+  EXPECT_EQ(line_count(out / "members_A.csv"), 1u + 4u * 36u);  // one member, 4 frequencies, 6 x 6
+  EXPECT_EQ(first_line(out / "member_loads" / "joints_heading_0.csv").rfind("omega,joint,x,y,z,fx_re", 0), 0u);
+  EXPECT_GT(line_count(out / "member_loads" / "heading_0.csv"), 4u);
 
   // Heave period of a TLP: short and finite; the summary names periods, offset and tensions.
   std::ifstream periods(out / "natural_periods.csv");
