@@ -1,7 +1,9 @@
 // End-to-end timing of the BEM on truncated-cylinder meshes of about 500, 2000 and 4000 panels,
 // full and with two planes of symmetry, 10 frequencies, 6 radiation + 1 diffraction problems, on
-// 1 and 2 threads. Prints per frequency the total, assembly, LU and the rest, the LU's GFLOP/s and
-// the total's ratio to a bare OpenBLAS zgetrf of the same N timed in the same run.
+// 1 and 2 threads, deep water, and finite depth (h = 2 drafts) on the full mesh. Prints per
+// frequency the total, assembly, LU and the rest, the LU's GFLOP/s, the assembly's cost per
+// panel pair, and the ratios to a bare OpenBLAS zgetrf of the same N timed in the same run (the
+// issue's targets are ratios: wall-clock times on a shared machine are not comparable between runs).
 // Usage: bench_solve [max_panels] (default 4100) — writes a Markdown table to stdout.
 #include "bem/solver.hpp"
 #include "mesher/primitive_shapes.hpp"
@@ -10,9 +12,11 @@
 #include <omp.h>
 
 #include <chrono>
+#include <cmath>
 #include <complex>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -22,6 +26,7 @@ namespace {
 
 using namespace tethys;
 
+// Best of two: the first call also pays for fresh memory and OpenBLAS's thread start.
 double bare_lu_seconds(int n) {
   std::vector<std::complex<double>> a(static_cast<std::size_t>(n) * n);
   std::vector<lapack_int> piv(n);
@@ -42,26 +47,36 @@ struct MeshSize {
   int azimuth, vertical, radial;
 };
 
+struct Case {
+  bool symmetry;
+  double depth;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::size_t max_panels = argc > 1 ? std::strtoul(argv[1], nullptr, 10) : 4100;
   const std::vector<MeshSize> sizes{{32, 12, 4}, {64, 24, 8}, {92, 34, 10}};
-  std::printf("| panels | symmetry | threads | total s | assembly s | LU s | rest s | LU GFLOP/s | bare zgetrf(N) s | total / bare LU |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  const double draft = 1.5;
+  std::printf("| panels | symmetry | depth | threads | total s | assembly s | LU s | rest s | LU GFLOP/s | assembly ns/pair | bare zgetrf(N) s | total / bare | assembly / bare |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const MeshSize& m : sizes) {
-    const PanelMesh mesh = make_vertical_cylinder(1.0, 1.5, m.azimuth, m.vertical, m.radial, true);
+    const PanelMesh mesh = make_vertical_cylinder(1.0, draft, m.azimuth, m.vertical, m.radial, true);
     const int n = static_cast<int>(mesh.size());
     if (static_cast<std::size_t>(n) > max_panels) break;
     for (int threads : {1, 2}) {
       omp_set_num_threads(threads);
       openblas_set_num_threads(threads);
       const double bare = bare_lu_seconds(n);
-      for (bool sym : {false, true}) {
+      std::vector<Case> cases{{false, std::numeric_limits<double>::infinity()}, {true, std::numeric_limits<double>::infinity()}};
+      if (n < 3000) cases.push_back({false, 2 * draft});  // finite depth: same mesh, h = 2 drafts
+      for (const Case& c : cases) {
         bem::SolverOptions options;
         options.threads = threads;
-        options.symmetry = bem::SymmetryPlanes{sym, sym};
-        bem::BemSolver solver(mesh, bem::Environment{}, options);
+        options.symmetry = bem::SymmetryPlanes{c.symmetry, c.symmetry};
+        bem::Environment environment;
+        environment.depth = c.depth;
+        bem::BemSolver solver(mesh, environment, options);
         double total = 0, assembly = 0, lu = 0;
         const int frequencies = 10;
         for (int k = 0; k < frequencies; ++k) {
@@ -74,8 +89,14 @@ int main(int argc, char** argv) {
         const int order = solver.symmetry_order();
         const double nb = static_cast<double>(n) / order;
         const double gflops = order * 8.0 / 3.0 * nb * nb * nb / 1e9 / lu;
-        std::printf("| %d | %s | %d | %.3f | %.3f | %.3f | %.3f | %.1f | %.3f | %.2f |\n", n, sym ? "x, y" : "none", threads,
-                    total, assembly, lu, total - assembly - lu, gflops, bare, total / bare);
+        // Matrix entries written per frequency: order parities × nb × nb.
+        const double pair_ns = assembly / (order * nb * nb) * 1e9;
+        char depth[32];
+        if (std::isfinite(c.depth)) std::snprintf(depth, sizeof depth, "%.0f m", c.depth);
+        else std::snprintf(depth, sizeof depth, "inf");
+        std::printf("| %d | %s | %s | %d | %.3f | %.3f | %.3f | %.3f | %.1f | %.1f | %.3f | %.2f | %.2f |\n", n,
+                    c.symmetry ? "x, y" : "none", depth, threads, total, assembly, lu, total - assembly - lu, gflops,
+                    pair_ns, bare, total / bare, assembly / bare);
         std::fflush(stdout);
       }
     }
