@@ -41,6 +41,9 @@ int solve_model(const SolveOptions& flags) {
     if (!given("--ref") && model.reference_point) {
       options.reference_point = {model.reference_point->x(), model.reference_point->y(), model.reference_point->z()};
     }
+    if (model.solve) {  // the model's field points, after those of --field-points
+      for (const Vec3& p : model.solve->field_points) options.field_point_list.push_back({p.x(), p.y(), p.z()});
+    }
     options.lid = true;  // the mesher's lids: irregular-frequency removal is not optional for TLPs (DESIGN.md)
     options.mesh = flags.model;  // recorded in NAME.run.json
     SpaceFrameModel meshed_model = model;

@@ -15,7 +15,11 @@ const MemberAxis* find_axis(const std::vector<MemberAxis>& axes, int member) {
   return nullptr;
 }
 
-Vec3c cross(const Vec3& r, const Vec3c& f) { return r.cast<cdouble>().cross(f); }
+/// r × f for a real r and a complex f. (Eigen's cross() conjugates complex results, so it is not
+/// used here: the moment of a complex force must stay linear in the force.)
+Vec3c cross(const Vec3& r, const Vec3c& f) {
+  return Vec3c(r.y() * f.z() - r.z() * f.y(), r.z() * f.x() - r.x() * f.z(), r.x() * f.y() - r.y() * f.x());
+}
 
 }  // namespace
 

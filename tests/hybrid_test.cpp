@@ -26,6 +26,7 @@ namespace {
 using namespace tethys;
 using cdouble = std::complex<double>;
 using Vec6c = bem::Vec6c;
+using Vec3c = Eigen::Vector3cd;
 constexpr double pi = std::numbers::pi;
 
 /// Largest |a − b| over the entries, relative to the largest |b|.
@@ -207,6 +208,14 @@ TEST_F(SlenderCylinder, MomentCorrectionsAndJointLoadsGiveTheBodyTotalsBack) {
         body += (0.36 * result.added_mass.cast<cdouble>() - cdouble(0, 0.6) * result.radiation_damping.cast<cdouble>()) * *xi;
       }
       EXPECT_LT(relative_difference(hybrid::joint_total(member, Vec3::Zero()), body), 1e-10);
+      // The member's moment about its load point, against M − p × F written out by components
+      // (a conjugating cross product would cancel in the joint sum but not here).
+      const Vec3 p = member.members[0].point;
+      const Vec3c F = body.head<3>();
+      const Vec3c expected_moment = body.tail<3>() - Vec3c(p.y() * F.z() - p.z() * F.y(), p.z() * F.x() - p.x() * F.z(),
+                                                           p.x() * F.y() - p.y() * F.x());
+      EXPECT_LT(relative_difference(member.members[0].moment, expected_moment), 1e-9);
+      EXPECT_LT(relative_difference(member.members[0].force, F), 1e-10);
       ASSERT_EQ(member.joints.size(), 2u);  // the two end joints carry it all
       ASSERT_EQ(member.members.size(), 1u);
     }
