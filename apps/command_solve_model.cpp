@@ -46,13 +46,10 @@ int solve_model(const SolveOptions& flags) {
     }
     options.lid = true;  // the mesher's lids: irregular-frequency removal is not optional for TLPs (DESIGN.md)
     options.mesh = flags.model;  // recorded in NAME.run.json
+    // --depth reaches the mesher too, which checks the sea bed against the keel.
     SpaceFrameModel meshed_model = model;
-    if (!given("--depth")) {
-      // nothing: the model's own depth is checked by the mesher
-    } else if (meshed_model.environment) {
-      meshed_model.environment->depth = options.depth;
-    } else {
-      Environment environment;
+    if (given("--depth")) {
+      Environment environment = meshed_model.environment.value_or(Environment{});
       environment.depth = options.depth;
       meshed_model.environment = environment;
     }

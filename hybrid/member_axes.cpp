@@ -11,6 +11,19 @@ double MemberAxis::section_area(double t) const {
   return r * r;
 }
 
+const MemberAxis* find_axis(const std::vector<MemberAxis>& axes, int id) {
+  for (const MemberAxis& axis : axes) {
+    if (axis.id == id) return &axis;
+  }
+  return nullptr;
+}
+
+Mat3 cross_matrix(const Vec3& r) {
+  Mat3 s;
+  s << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+  return s;
+}
+
 WettedAxis wetted_part(const MemberAxis& axis, double depth) {
   // Clip the segment a + t (b - a), t in [0, 1], to -depth <= z <= 0.
   const double za = axis.end_a.z(), zb = axis.end_b.z();

@@ -34,6 +34,12 @@ struct MemberAxis {
   [[nodiscard]] double section_area(double t) const;
 };
 
+/// The axis of member `id` in `axes`, or nullptr.
+[[nodiscard]] const MemberAxis* find_axis(const std::vector<MemberAxis>& axes, int id);
+
+/// The matrix [r]× with [r]× v = r × v (moment arms of forces, velocities of rigid rotations).
+[[nodiscard]] Mat3 cross_matrix(const Vec3& r);
+
 /// The part of a member's axis below the free surface z = 0 and above the sea bed z = -depth.
 struct WettedAxis {
   Vec3 a{Vec3::Zero()}, b{Vec3::Zero()};  ///< ends [m], a nearer the member's end a

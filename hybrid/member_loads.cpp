@@ -8,18 +8,9 @@ namespace {
 
 using cdouble = std::complex<double>;
 
-const MemberAxis* find_axis(const std::vector<MemberAxis>& axes, int member) {
-  for (const MemberAxis& axis : axes) {
-    if (axis.id == member) return &axis;
-  }
-  return nullptr;
-}
-
-/// r × f for a real r and a complex f. (Eigen's cross() conjugates complex results, so it is not
-/// used here: the moment of a complex force must stay linear in the force.)
-Vec3c cross(const Vec3& r, const Vec3c& f) {
-  return Vec3c(r.y() * f.z() - r.z() * f.y(), r.z() * f.x() - r.x() * f.z(), r.x() * f.y() - r.y() * f.x());
-}
+/// r × f for a real r and a complex f, by the cross matrix (Eigen's cross() conjugates complex
+/// results: the moment of a complex force must stay linear in the force).
+Vec3c cross(const Vec3& r, const Vec3c& f) { return cross_matrix(r).cast<cdouble>() * f; }
 
 }  // namespace
 
@@ -53,25 +44,14 @@ FrequencyLoads member_loads(const MemberFrequencyShares& shares, const std::vect
     }
     return out.joints[it->second];
   };
-  // Member load points first (the wetted axis mid-point), so segments can be moved onto them.
-  for (const MemberShare& g : shares.groups) {
-    if (member_slot.count(g.member)) continue;
-    MemberLoad m;
-    m.member = g.member;
-    m.point = reference_point;
-    // The member's stretch: from the lowest to the highest of its groups' stretches.
-    bool found = false;
-    double t0 = 0, t1 = 0;
-    Vec3 a = reference_point, b = reference_point;
-    for (const MemberShare& h : shares.groups) {
-      if (h.member != g.member || !h.has_axis) continue;
-      if (!found || h.t_a < t0) { t0 = h.t_a; a = h.axis_a; }
-      if (!found || h.t_b > t1) { t1 = h.t_b; b = h.axis_b; }
-      found = true;
-    }
-    if (found) m.point = 0.5 * (a + b);
-    member_slot[g.member] = out.members.size();
-    out.members.push_back(m);
+  // Member load points first (the mid-point of each member's stretch of axis, its segments'
+  // stretches joined), so segments can be moved onto them.
+  for (const MemberShare& m : per_member(shares).groups) {
+    MemberLoad load;
+    load.member = m.member;
+    load.point = m.has_axis ? Vec3(0.5 * (m.axis_a + m.axis_b)) : reference_point;
+    member_slot[m.member] = out.members.size();
+    out.members.push_back(load);
   }
   for (std::size_t k = 0; k < shares.groups.size(); ++k) {
     const MemberShare& g = shares.groups[k];

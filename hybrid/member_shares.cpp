@@ -140,6 +140,20 @@ MemberFrequencyShares lump_by_member(const PanelMesh& mesh, const bem::Frequency
   return out;
 }
 
+void MemberShare::add(const MemberShare& other) {
+  if (excitation.empty()) excitation.assign(other.excitation.size(), Vec6c::Zero());
+  panels += other.panels;
+  wetted_area += other.wetted_area;
+  added_mass += other.added_mass;
+  radiation_damping += other.radiation_damping;
+  for (std::size_t b = 0; b < other.excitation.size(); ++b) excitation[b] += other.excitation[b];
+  if (other.has_axis) {
+    if (!has_axis || other.t_a < t_a) { t_a = other.t_a; axis_a = other.axis_a; }
+    if (!has_axis || other.t_b > t_b) { t_b = other.t_b; axis_b = other.axis_b; }
+    has_axis = true;
+  }
+}
+
 MemberFrequencyShares per_member(const MemberFrequencyShares& shares) {
   MemberFrequencyShares out;
   out.omega = shares.omega;
@@ -151,17 +165,7 @@ MemberFrequencyShares per_member(const MemberFrequencyShares& shares) {
       out.groups.push_back(std::move(m));
       continue;
     }
-    MemberShare& m = out.groups.back();
-    if (g.has_axis) {  // the member's stretch covers its segments'
-      if (!m.has_axis || g.t_a < m.t_a) { m.t_a = g.t_a; m.axis_a = g.axis_a; }
-      if (!m.has_axis || g.t_b > m.t_b) { m.t_b = g.t_b; m.axis_b = g.axis_b; }
-      m.has_axis = true;
-    }
-    m.panels += g.panels;
-    m.wetted_area += g.wetted_area;
-    m.added_mass += g.added_mass;
-    m.radiation_damping += g.radiation_damping;
-    for (std::size_t b = 0; b < m.excitation.size(); ++b) m.excitation[b] += g.excitation[b];
+    out.groups.back().add(g);
   }
   return out;
 }
@@ -169,14 +173,7 @@ MemberFrequencyShares per_member(const MemberFrequencyShares& shares) {
 MemberShare body_total(const MemberFrequencyShares& shares) {
   MemberShare total;
   total.member = -1;
-  for (const MemberShare& g : shares.groups) {
-    if (total.excitation.empty()) total.excitation.assign(g.excitation.size(), Vec6c::Zero());
-    total.panels += g.panels;
-    total.wetted_area += g.wetted_area;
-    total.added_mass += g.added_mass;
-    total.radiation_damping += g.radiation_damping;
-    for (std::size_t b = 0; b < g.excitation.size(); ++b) total.excitation[b] += g.excitation[b];
-  }
+  for (const MemberShare& g : shares.groups) total.add(g);
   return total;
 }
 

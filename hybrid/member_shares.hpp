@@ -33,6 +33,10 @@ struct MemberShare {
   bool has_axis{false};
   Vec3 axis_a{Vec3::Zero()}, axis_b{Vec3::Zero()};  ///< [m]
   double t_a{0}, t_b{0};  ///< their fractions along the member's load-free axis (for its section)
+
+  /// Adds `other`'s panels, area, A, B and X (same headings) to this one; the stretch of axis
+  /// grows to cover both.
+  void add(const MemberShare& other);
 };
 
 /// All groups at one frequency, ordered by member id then segment.

@@ -1,5 +1,6 @@
 #include "hybrid/morison_form.hpp"
 
+#include "bem/gauss_legendre.hpp"
 #include "bem/incident_wave.hpp"
 
 #include <cmath>
@@ -12,26 +13,17 @@ namespace {
 
 using cdouble = std::complex<double>;
 
-const MemberAxis* find_axis(const std::vector<MemberAxis>& axes, int member) {
-  for (const MemberAxis& axis : axes) {
-    if (axis.id == member) return &axis;
-  }
-  return nullptr;
-}
-
-Mat3 skew(const Vec3& r) {
-  Mat3 s;
-  s << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
-  return s;
-}
-
-// Gauss–Legendre nodes and weights on [0, 1] (8 points: exact for polynomials of degree 15, and
-// e^{kz} over a segment of k·length < 4 to better than 1e-9).
+// 8-point Gauss–Legendre on the segment: exact for polynomials of degree 15, and e^{kz} over a
+// segment of k·length < 4 to better than 1e-9.
 constexpr int gauss_n = 8;
-constexpr double gauss_x[gauss_n] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290, -0.1834346424956498,
-                                     0.1834346424956498,  0.5255324099163290,  0.7966664774136267,  0.9602898564975363};
-constexpr double gauss_w[gauss_n] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873, 0.3626837833783620,
-                                     0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
+struct Rule8 {
+  std::vector<double> x, w;
+  Rule8() { bem::gauss_legendre(gauss_n, x, w); }
+};
+const Rule8& rule8() {
+  static const Rule8 rule;
+  return rule;
+}
 
 }  // namespace
 
@@ -63,8 +55,9 @@ std::vector<MorisonForm> morison_forms(const MemberFrequencyShares& shares, cons
     f.damping_per_length = R.transpose() * g.radiation_damping.topLeftCorner<3, 3>() * R / f.length;
     // Displaced volume and mean undisturbed acceleration along the segment by Gauss–Legendre.
     std::vector<Vec3c> mean_acceleration(waves.size(), Vec3c::Zero());
+    const Rule8& rule = rule8();
     for (int q = 0; q < gauss_n; ++q) {
-      const double s = 0.5 * (1 + gauss_x[q]), w = 0.5 * gauss_w[q];
+      const double s = 0.5 * (1 + rule.x[q]), w = 0.5 * rule.w[q];
       const double t = seg.t_a + s * (seg.t_b - seg.t_a);
       f.displaced_volume += w * f.length * axis->section_area(t);
       const Vec3 x = seg.a + s * (seg.b - seg.a);
@@ -98,7 +91,7 @@ std::vector<MomentCorrection> moment_corrections(const MemberFrequencyShares& sh
     c.member = g.member;
     c.segment = g.segment;
     c.point = g.has_axis ? Vec3(0.5 * (g.axis_a + g.axis_b)) : reference_point;
-    const Mat3 arm = skew(c.point - reference_point);  // arm · F = (point − ref) × F
+    const Mat3 arm = cross_matrix(c.point - reference_point);  // arm · F = (point − ref) × F
     c.added_mass = g.added_mass.bottomRows<3>() - arm * g.added_mass.topRows<3>();
     c.radiation_damping = g.radiation_damping.bottomRows<3>() - arm * g.radiation_damping.topRows<3>();
     for (const Vec6c& x : g.excitation) c.excitation.push_back(x.tail<3>() - arm.cast<cdouble>() * x.head<3>());
@@ -114,7 +107,7 @@ MemberShare reassemble(const MemberFrequencyShares& shares, const std::vector<Mo
   for (std::size_t k = 0; k < shares.groups.size(); ++k) {
     const MemberShare& g = shares.groups[k];
     const MomentCorrection& c = corrections.at(k);
-    const Mat3 arm = skew(c.point - reference_point);
+    const Mat3 arm = cross_matrix(c.point - reference_point);
     if (total.excitation.empty()) total.excitation.assign(g.excitation.size(), Vec6c::Zero());
     total.added_mass.topRows<3>() += g.added_mass.topRows<3>();
     total.added_mass.bottomRows<3>() += arm * g.added_mass.topRows<3>() + c.added_mass;

@@ -1,5 +1,6 @@
 #include "hybrid/morison_members.hpp"
 
+#include "bem/gauss_legendre.hpp"
 #include "bem/incident_wave.hpp"
 
 #include <algorithm>
@@ -11,29 +12,6 @@ namespace tethys::hybrid {
 namespace {
 
 using cdouble = std::complex<double>;
-
-/// Gauss–Legendre nodes and weights on [-1, 1] (Newton on the Legendre recurrence).
-void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
-  x.assign(static_cast<std::size_t>(n), 0);
-  w.assign(static_cast<std::size_t>(n), 0);
-  for (int i = 0; i < n; ++i) {
-    double z = std::cos(std::numbers::pi * (i + 0.75) / (n + 0.5)), dp = 1;
-    for (int it = 0; it < 100; ++it) {
-      double p0 = 1, p1 = z;
-      for (int k = 2; k <= n; ++k) {
-        const double p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      dp = n * (z * p1 - p0) / (z * z - 1);
-      const double dz = p1 / dp;
-      z -= dz;
-      if (std::abs(dz) < 1e-15) break;
-    }
-    x[static_cast<std::size_t>(i)] = z;
-    w[static_cast<std::size_t>(i)] = 2 / ((1 - z * z) * dp * dp);
-  }
-}
 
 }  // namespace
 
@@ -53,7 +31,7 @@ std::vector<MemberShare> morison_member_shares(const std::vector<MemberAxis>& ax
     // 16 points, or 4 per wavelength along the member if more (the wave varies as e^{-ik·x}).
     const int n = std::clamp(static_cast<int>(std::ceil(4 * wavenumber * wet.length / (2 * std::numbers::pi))), 16, 256);
     std::vector<double> gx, gw;
-    gauss_legendre(n, gx, gw);
+    bem::gauss_legendre(n, gx, gw);
     const Vec3 e1 = axis.frame.col(0);
     const Mat3 normal_projector = Mat3::Identity() - e1 * e1.transpose();
     MemberShare share;
@@ -71,9 +49,7 @@ std::vector<MemberShare> morison_member_shares(const std::vector<MemberAxis>& ax
       const double area = axis.section_area(wet.t_a + s * (wet.t_b - wet.t_a));
       Eigen::Matrix<double, 3, 6> J;
       const Vec3 r = x - reference_point;
-      Mat3 r_cross;
-      r_cross << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
-      J << Mat3::Identity(), -r_cross;  // velocity at x = U + Ω × r = U − r × Ω
+      J << Mat3::Identity(), -cross_matrix(r);  // velocity at x = U + Ω × r = U − r × Ω
       share.added_mass += rho * axis.ca * area * ds * J.transpose() * normal_projector * J;
       for (std::size_t b = 0; b < waves.size(); ++b) {
         const Eigen::Vector3cd acceleration = cdouble(0, omega) * waves[b].velocity(x);

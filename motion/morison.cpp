@@ -1,6 +1,8 @@
 // Morison strips, wave kinematics and drag linearisation (see morison.hpp, docs/motion_theory.md §6).
 #include "motion/morison.hpp"
 
+#include "bem/gauss_legendre.hpp"
+
 #include "bem/green_function.hpp"
 #include "bem/incident_wave.hpp"
 #include "mesher/errors.hpp"
@@ -16,29 +18,7 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-/// Gauss–Legendre nodes and weights on [−1, 1] (Newton on P_n; Golub–Welsch would do as well).
-void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
-  x.assign(n, 0);
-  w.assign(n, 0);
-  for (int i = 0; i < n; ++i) {
-    double t = std::cos(pi * (i + 0.75) / (n + 0.5));
-    double dp = 1;
-    for (int it = 0; it < 100; ++it) {
-      double p0 = 1, p1 = t;
-      for (int k = 2; k <= n; ++k) {
-        const double p2 = ((2 * k - 1) * t * p1 - (k - 1) * p0) / k;
-        p0 = p1, p1 = p2;
-      }
-      if (n == 1) p1 = t, p0 = 1;
-      dp = n * (t * p1 - p0) / (t * t - 1);
-      const double dt = p1 / dp;
-      t -= dt;
-      if (std::abs(dt) < 1e-16) break;
-    }
-    x[i] = t;
-    w[i] = 2 / ((1 - t * t) * dp * dp);
-  }
-}
+using bem::gauss_legendre;
 
 /// Fixed rule for the Gaussian integrals: composite Gauss–Legendre, 8 points per panel.
 struct Rule {
