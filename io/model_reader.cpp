@@ -209,7 +209,7 @@ class Reader final {
     if (node["name"]) m.name = text(node["name"], m.label() + ": name");
     const std::string what = m.label();
     keys(node, {"id", "name", "joints", "section", "end_offsets", "ends", "kind", "morison", "panelling", "segments",
-                "category"},
+                "category", "mass_per_length"},
          what);
     if (!node["joints"]) fail(node, what + ": needs joints: [a, b]");
     const YAML::Node& j = node["joints"];
@@ -259,6 +259,14 @@ class Reader final {
       m.segments = n;
     }
     if (node["category"]) m.category = text(node["category"], what + ": category");
+    if (node["mass_per_length"]) {
+      const double mass = number(node["mass_per_length"], what + ": mass_per_length");
+      if (!(mass >= 0) || !std::isfinite(mass)) {
+        fail(node["mass_per_length"], what + ": mass_per_length must be >= 0 kg/m (got " +
+                                          text(node["mass_per_length"], "") + ")");
+      }
+      m.mass_per_length = mass;
+    }
     return m;
   }
 

@@ -100,6 +100,10 @@ struct Member {
   std::optional<int> segments;
   /// Load category (free text, e.g. "column", "pontoon") for the model's excitation load factors.
   std::string category;
+  /// Structural mass per unit length along the load-carrying part [kg/m] (steel, outfitting and
+  /// ballast carried by the member), for the rigid-body inertia part of the member loads; unset =
+  /// the member carries no mass of its own (it is then in the body's lumped mass only).
+  std::optional<double> mass_per_length;
   /// Id of the member this one is the mirror image of (set by `expand_symmetry`; 0 = an original).
   int mirror_of{0};
   /// "the model's name" for messages: "member 3 (pontoon_x)".
