@@ -28,6 +28,15 @@ double derivative(const std::vector<double>& x, const std::vector<double>& y, st
 
 }  // namespace
 
+Eigen::Vector2d aranha_damping_row(double omega, double heading_rad, double drift, double d_domega, double d_dheading,
+                                   double g) {
+  // Aranha (1994): F̄(U) = (1 − 4τ cos β) F̄(ω − kU cos β, β + 2τ sin β), τ = Uω/g, for a velocity
+  // U along x; B = −∂F̄/∂U at U = 0 (Clark, Malenica & Molin 1993), and likewise along y.
+  const double c = std::cos(heading_rad), s = std::sin(heading_rad), scale = omega / g;
+  const double radial = 4 * drift + omega * d_domega;
+  return {scale * (radial * c - 2 * s * d_dheading), scale * (radial * s + 2 * c * d_dheading)};
+}
+
 std::vector<std::vector<DriftDampingMatrix>> wave_drift_damping(const std::vector<double>& omega,
                                                                  const std::vector<double>& heading_deg,
                                                                  const std::vector<std::vector<Vec6>>& drift, double g) {
@@ -77,10 +86,7 @@ std::vector<std::vector<DriftDampingMatrix>> wave_drift_damping(const std::vecto
         } else if (nh >= 2) {
           dF_db = derivative(beta, yb, hb);
         }
-        const double cb = std::cos(beta[hb]), sb = std::sin(beta[hb]), scale = w / g;
-        DriftDampingMatrix& B = out[by_omega[f]][b];
-        B(c, 0) = scale * (4 * cb * F + w * cb * dF_dw - 2 * sb * dF_db);
-        B(c, 1) = scale * (4 * sb * F + w * sb * dF_dw + 2 * cb * dF_db);
+        out[by_omega[f]][b].row(c) = aranha_damping_row(w, beta[hb], F, dF_dw, dF_db, g).transpose();
       }
     }
   }

@@ -13,6 +13,13 @@ namespace tethys::bem {
 /// i = surge, sway, yaw (rows 0, 1, 2) and a slow body velocity U_j along x, y (columns 0, 1).
 using DriftDampingMatrix = Eigen::Matrix<double, 3, 2>;
 
+/// Aranha's formula below for one load component i at one (ω, β): the row (B_i1, B_i2) from the
+/// drift F̄_i, ∂F̄_i/∂ω and ∂F̄_i/∂β [per rad] however they were obtained (the table differences
+/// of wave_drift_damping below, or motion's interpolant over a sea state's spectrum: the one
+/// implementation of the formula both use). `omega` [rad/s], `heading_rad` [rad], `g` [m/s²].
+[[nodiscard]] Eigen::Vector2d aranha_damping_row(double omega, double heading_rad, double drift, double d_domega,
+                                                 double d_dheading, double g);
+
 /// Aranha (1994, J. Fluid Mech. 275) for deep water: a body moving slowly with velocity U in waves
 /// of frequency ω, heading β, sees F̄(ω, β; U) = (1 − 4τ cos β) F̄(ω − kU cos β, β + 2τ sin β; 0),
 /// τ = Uω/g (the encounter frequency and the direction of the wave rays relative to the body), so

@@ -1,7 +1,9 @@
 // Slow drift (see slow_drift.hpp).
 #include "motion/slow_drift.hpp"
 
+#include "bem/wave_drift_damping.hpp"
 #include "mesher/errors.hpp"
+#include "motion/interpolation.hpp"
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
@@ -14,13 +16,6 @@
 
 namespace tethys::motion {
 namespace {
-
-/// Counter-clockwise angle from a to b in [0, 360) [deg].
-double ccw_gap(double a, double b) {
-  double d = std::fmod(b - a, 360.0);
-  if (d < 0) d += 360.0;
-  return d;
-}
 
 /// The drift set of one frequency, in the brief's order of preference, and its name.
 const std::vector<Vec6>* pick_set(const bem::FrequencyResult& f, std::string& name) {
@@ -53,32 +48,8 @@ DriftCoefficients::DriftCoefficients(const bem::HydroDatabase& db) : heading_deg
 
 Vec6 DriftCoefficients::at_frequency(std::size_t f, double heading_deg) const {
   const std::vector<Vec6>& x = value_[f];
-  const std::size_t n = heading_deg_.size();
-  for (std::size_t h = 0; h < n; ++h) {
-    const double gap = ccw_gap(heading_deg_[h], heading_deg);
-    if (gap < 1e-9 || 360.0 - gap < 1e-9) return x[h];
-  }
-  std::size_t below = n, above = n;
-  double gap_below = 360, gap_above = 360;
-  for (std::size_t h = 0; h < n; ++h) {
-    const double gb = ccw_gap(heading_deg_[h], heading_deg), ga = ccw_gap(heading_deg, heading_deg_[h]);
-    if (gb < gap_below) gap_below = gb, below = h;
-    if (ga < gap_above) gap_above = ga, above = h;
-  }
-  std::vector<double> sorted;
-  for (double h : heading_deg_) sorted.push_back(std::fmod(std::fmod(h, 360.0) + 360.0, 360.0));
-  std::sort(sorted.begin(), sorted.end());
-  double largest_gap = 0;
-  for (std::size_t k = 0; k < sorted.size(); ++k) {
-    const double next = k + 1 < sorted.size() ? sorted[k + 1] : sorted[0] + 360.0;
-    largest_gap = std::max(largest_gap, next - sorted[k]);
-  }
-  const double arc = gap_below + gap_above;
-  if (n < 2 || (largest_gap > 180.0 + 1e-9 && std::abs(arc - largest_gap) < 1e-9)) {
-    throw InputError("drift coefficients: heading " + std::to_string(heading_deg) + " deg is outside the solved headings");
-  }
-  const double w = gap_below / arc;
-  return (1 - w) * x[below] + w * x[above];
+  const Bracket b = heading_bracket(heading_deg_, heading_deg, "drift coefficients: ");
+  return b.weight == 0 ? x[b.lower] : Vec6((1 - b.weight) * x[b.lower] + b.weight * x[b.upper]);
 }
 
 Vec6 DriftCoefficients::at(double omega, double heading_deg) const {
@@ -166,7 +137,6 @@ Mat6 wave_drift_damping(const DriftCoefficients& drift, const std::vector<Spread
   constexpr int loads[3] = {0, 1, 5};  // surge and sway forces, yaw moment
   for (const SpreadHeading& h : headings) {
     const double beta = h.heading_deg * std::numbers::pi / 180;
-    const double n[2] = {std::cos(beta), std::sin(beta)}, t[2] = {-std::sin(beta), std::cos(beta)};
     for (std::size_t k = 0; k < omega.size(); ++k) {
       const double wk = omega[k];
       const double s = spectrum(wk);
@@ -174,12 +144,9 @@ Mat6 wave_drift_damping(const DriftCoefficients& drift, const std::vector<Spread
       const Vec6 d = drift.at(wk, h.heading_deg), dw = drift.derivative(wk, h.heading_deg);
       const Vec6 db = heading_derivative(drift, wk, h.heading_deg);
       for (const int i : loads) {
-        // Aranha (1994): F̄(U) = (1 − 4τ cos β) F̄(ω − kU cos β, β + 2τ sin β), τ = Uω/g, for a
-        // velocity U along x; B = −∂F̄/∂U (Clark, Malenica & Molin 1993), and likewise along y.
-        for (int j = 0; j < 2; ++j) {
-          const double per_amplitude = wk / g * ((wk * dw(i) + 4 * d(i)) * n[j] + 2 * db(i) * t[j]);
-          b(i, j) += h.weight * 2 * w[k] * s * per_amplitude;
-        }
+        // Aranha's formula (bem/wave_drift_damping.hpp) on the interpolant's derivatives.
+        const Eigen::Vector2d per_amplitude = bem::aranha_damping_row(wk, beta, d(i), dw(i), db(i), g);
+        for (int j = 0; j < 2; ++j) b(i, j) += h.weight * 2 * w[k] * s * per_amplitude(j);
       }
     }
   }

@@ -65,7 +65,8 @@ using DriftFunction = std::function<Vec6(double omega)>;
                                          double omega_max, double mu, int points = 400);
 
 /// Wave-drift damping of the horizontal translations (Aranha 1994, deep water; Clark, Malenica &
-/// Molin 1993), per unit amplitude², for the surge and sway forces and the yaw moment (i = 1, 2, 6)
+/// Molin 1993; the formula is bem::aranha_damping_row, shared with bem's per-frequency table),
+/// per unit amplitude², for the surge and sway forces and the yaw moment (i = 1, 2, 6)
 /// against the surge and sway velocity (j = 1, 2):
 ///   B_ij(ω, β) = (ω/g) [(ω ∂D_i/∂ω + 4 D_i) n_j + 2 ∂D_i/∂β t_j],  n = (cos β, sin β), t = (−sin β, cos β),
 /// and for the sea state B_wd = Σ_h w_h 2 ∫ S(ω) B(ω, β_h) dω [N s/m, N s]. ∂D/∂β by differences of
