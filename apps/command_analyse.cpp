@@ -196,7 +196,8 @@ void print_summary(const AnalysisRun& run) {
   }
 }
 
-/// Member and joint loads (excitation + radiation of the RAO motion) at every solved frequency
+/// Member and joint loads (excitation + radiation of the RAO motion, and the rigid-body inertia of
+/// the members' own mass) at every solved frequency
 /// and heading, into `dir` (io/member_writers.hpp).
 void write_member_loads(const HybridRecorder& recorder, const AnalysisRun& run, const bem::Environment& env,
                         const Vec3& ref, const std::filesystem::path& dir) {
@@ -212,10 +213,17 @@ void write_member_loads(const HybridRecorder& recorder, const AnalysisRun& run, 
       const bem::Vec6c* motions = f < raos.omega.size() && b < raos.headings.size() ? &raos.headings[b].rao[f] : nullptr;
       const std::vector<bem::Vec6c> group = hybrid::group_loads(shares, b, motions);
       per_heading.push_back(hybrid::member_loads(shares, group, recorder.axes(), env, ref, recorder.database().heading_deg[b]));
+      if (motions) hybrid::add_inertia_loads(per_heading.back(), recorder.axes(), *motions, ref);
     }
     loads.push_back(std::move(per_heading));
   }
   io::write_member_loads(dir, loads, recorder.database().heading_deg);
+  // The inertia columns hold the members' own mass only: say how much of the body's mass that is.
+  const double members = hybrid::member_mass(recorder.axes());
+  if (members > 0) {
+    say("member loads: the members' mass_per_length gives " + general(members / 1e3) + " t of the model's " +
+        general(run.motion_model.mass.mass / 1e3) + " t (rigid-body inertia loads for that part only)");
+  }
 }
 
 /// The whole analysis of `model` into `out`. Throws InputError for bad input (one line).

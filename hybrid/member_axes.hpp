@@ -28,6 +28,7 @@ struct MemberAxis {
   double ca{1.0};                   ///< Morison added-mass coefficient normal to the axis (Morison-only members)
   int segments{1};                  ///< segments along the wetted axis for the Morison form (>= 1)
   double growth{1.0};               ///< ratio of neighbouring segment lengths away from z = 0 (>= 1)
+  double mass_per_length{0};        ///< structural mass along end_a–end_b [kg/m] (inertia loads)
 
   /// True section area [m^2] at fraction t in [0, 1] from end a (the equivalent diameter varies
   /// linearly: exact for cylinders, boxes and cones).

@@ -1,5 +1,7 @@
 #include "hybrid/member_loads.hpp"
 
+#include <algorithm>
+#include <iterator>
 #include <map>
 
 namespace tethys::hybrid {
@@ -82,6 +84,51 @@ FrequencyLoads member_loads(const MemberFrequencyShares& shares, const std::vect
     b.moment += 0.5 * correction;
   }
   return out;
+}
+
+void add_inertia_loads(FrequencyLoads& loads, const std::vector<MemberAxis>& axes, const Vec6c& motions,
+                       const Vec3& reference_point) {
+  for (const MemberAxis& axis : axes) {
+    if (!(axis.mass_per_length > 0)) continue;
+    const InertiaLoad inertia = inertia_load(axis, loads.omega, motions, reference_point);
+    auto row = std::find_if(loads.members.begin(), loads.members.end(), [&](const MemberLoad& m) { return m.member == axis.id; });
+    if (row == loads.members.end()) {
+      MemberLoad dry;
+      dry.member = axis.id;
+      dry.point = inertia.centre;
+      loads.members.push_back(dry);
+      row = std::prev(loads.members.end());
+    }
+    row->inertia_force += inertia.force;
+    row->inertia_moment += inertia.moment + cross(inertia.centre - row->point, inertia.force);
+    const auto joint = [&](const std::string& id, const Vec3& position) -> JointLoad& {
+      auto j = std::find_if(loads.joints.begin(), loads.joints.end(), [&](const JointLoad& x) { return x.joint == id; });
+      if (j != loads.joints.end()) return *j;
+      JointLoad added;
+      added.joint = id;
+      added.position = position;
+      loads.joints.push_back(added);
+      return loads.joints.back();
+    };
+    const Vec3 ja = axis.joint_a_position, jb = axis.joint_b_position;
+    const double span = (jb - ja).squaredNorm();
+    const double t = span > 0 ? (inertia.centre - ja).dot(jb - ja) / span : 0.5;
+    JointLoad& a = joint(axis.joint_a, ja);
+    a.inertia_force += (1 - t) * inertia.force;
+    a.inertia_moment += 0.5 * inertia.moment;
+    JointLoad& b = joint(axis.joint_b, jb);
+    b.inertia_force += t * inertia.force;
+    b.inertia_moment += 0.5 * inertia.moment;
+  }
+}
+
+Vec6c joint_inertia_total(const FrequencyLoads& loads, const Vec3& reference_point) {
+  Vec6c total = Vec6c::Zero();
+  for (const JointLoad& j : loads.joints) {
+    total.head<3>() += j.inertia_force;
+    total.tail<3>() += j.inertia_moment + cross(j.position - reference_point, j.inertia_force);
+  }
+  return total;
 }
 
 Vec6c joint_total(const FrequencyLoads& loads, const Vec3& reference_point) {

@@ -26,6 +26,7 @@ std::vector<MemberAxis> member_axes(const SpaceFrameMesh& meshed) {
     axis.ca = member->morison ? member->morison->ca : 1.0;
     axis.segments = member->segments.value_or(1);
     axis.growth = resolve_panelling(model, *member).growth;
+    axis.mass_per_length = member->mass_per_length.value_or(0.0);
     axes.push_back(axis);
   }
   return axes;

@@ -129,7 +129,11 @@ void write_member_loads(const std::filesystem::path& dir, const std::vector<std:
   const auto complex3 = [](std::ofstream& out, const hybrid::Vec3c& v) {
     for (int k = 0; k < 3; ++k) out << ',' << num(v(k).real()) << ',' << num(v(k).imag());
   };
-  const char* columns = "fx_re,fx_im,fy_re,fy_im,fz_re,fz_im,mx_re,mx_im,my_re,my_im,mz_re,mz_im";
+  // Hydrodynamic columns, then the rigid-body inertia of the member's own mass (zero without
+  // mass_per_length or motions); a frame program adds the two for the total load.
+  const char* columns = "fx_re,fx_im,fy_re,fy_im,fz_re,fz_im,mx_re,mx_im,my_re,my_im,mz_re,mz_im,"
+                        "inertia_fx_re,inertia_fx_im,inertia_fy_re,inertia_fy_im,inertia_fz_re,inertia_fz_im,"
+                        "inertia_mx_re,inertia_mx_im,inertia_my_re,inertia_my_im,inertia_mz_re,inertia_mz_im";
   for (std::size_t b = 0; b < heading_deg.size(); ++b) {
     const std::string stem = "heading_" + heading_name(heading_deg[b]) + ".csv";
     const std::filesystem::path member_file = dir / stem, joint_file = dir / ("joints_" + stem);
@@ -142,6 +146,8 @@ void write_member_loads(const std::filesystem::path& dir, const std::vector<std:
         members << w << ',' << m.member << ',' << num(m.point.x()) << ',' << num(m.point.y()) << ',' << num(m.point.z());
         complex3(members, m.force);
         complex3(members, m.moment);
+        complex3(members, m.inertia_force);
+        complex3(members, m.inertia_moment);
         members << '\n';
       }
       for (const hybrid::JointLoad& j : l.joints) {
@@ -149,6 +155,8 @@ void write_member_loads(const std::filesystem::path& dir, const std::vector<std:
                << num(j.position.z());
         complex3(joints, j.force);
         complex3(joints, j.moment);
+        complex3(joints, j.inertia_force);
+        complex3(joints, j.inertia_moment);
         joints << '\n';
       }
     }

@@ -39,7 +39,8 @@ class MemberWriter final {
 /// DIR/member_loads/heading_DEG.csv (omega,member,x,y,z,fx_re,fx_im,...,mz_im: the member's force at
 /// its wetted axis mid-point and its moment about that point) and joints_heading_DEG.csv
 /// (omega,joint,x,y,z,fx_re,...,mz_im: equivalent nodal loads, moments about the joint), one pair
-/// per heading, all frequencies. `loads[f][b]` for frequency f, heading b.
+/// per heading, all frequencies, each row followed by the same twelve columns of the rigid-body
+/// inertia load (inertia_fx_re,...,inertia_mz_im). `loads[f][b]` for frequency f, heading b.
 void write_member_loads(const std::filesystem::path& dir, const std::vector<std::vector<hybrid::FrequencyLoads>>& loads,
                         const std::vector<double>& heading_deg);
 

@@ -181,6 +181,10 @@ TEST(ModelErrors, BadValues) {
                {"member 5", "x < 0", "symmetric about x = 0"});
   expect_error(kJoints + "members:\n  - {id: 2, joints: [A, B], section: {shape: circular, diameter: 3}, panelling: {growth: 0.5}}\n",
                {"member 2", "growth must be 1..10"});
+  expect_error(kJoints + "members:\n  - {id: 2, joints: [A, B], section: {shape: circular, diameter: 3}, mass_per_length: -40}\n",
+               {"bad.yaml:7:", "member 2", "mass_per_length must be >= 0 kg/m (got -40)"});
+  expect_error(kJoints + "members:\n  - {id: 2, joints: [A, B], section: {shape: circular, diameter: 3}, mass_per_length: heavy}\n",
+               {"bad.yaml:7:", "member 2", "mass_per_length must be a number (got 'heavy')"});
   expect_error("environment: {depth: -3}\n" + kJoints + "members:\n  - {id: 2, joints: [A, B], section: {shape: circular, diameter: 3}}\n",
                {"environment.depth must be > 0"});
 }
