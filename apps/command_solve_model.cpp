@@ -3,6 +3,7 @@
 #include "apps/hybrid_recorder.hpp"
 #include "apps/solve_mesh.hpp"
 #include "io/model_reader.hpp"
+#include "io/netcdf_writer.hpp"
 #include "mesher/errors.hpp"
 #include "mesher/spaceframe_mesher.hpp"
 
@@ -61,11 +62,24 @@ int solve_model(const SolveOptions& flags) {
     environment.depth = options.depth;
     const Vec3 ref(options.reference_point[0], options.reference_point[1], options.reference_point[2]);
     HybridRecorder recorder(meshed, environment, ref, options.heading_deg, options.out, options.resume);
-    const int status = solve_mesh(options, meshed.mesh, environment, 1.0, meshed.mesh.name, nullptr,
+    bem::HydroDatabase database;
+    const int status = solve_mesh(options, meshed.mesh, environment, 1.0, meshed.mesh.name, &database,
                                   [&](const bem::FrequencyResult& result) { recorder(result); });
     if (status == 0) {
       say("wrote members_A.csv, members_B.csv, members_X.csv, members_morison.csv, moment_corrections.csv (" +
           std::to_string(recorder.axes().size()) + " members) in " + options.out);
+      // NAME.nc is whole-run output: solve_mesh wrote it from the body's results at the end; it is
+      // written again (NAME.nc.tmp, then renamed) with the member variables added. The CSVs above
+      // stream per frequency, so an interrupted run loses no member coefficients either way.
+      const io::NetCdfMembers& members = recorder.netcdf_members();
+      const std::filesystem::path netcdf = std::filesystem::path(options.out) / (meshed.mesh.name + ".nc");
+      io::write_netcdf(netcdf, database, {}, &members);
+      if (members.frequencies.size() < database.frequencies.size()) {
+        say("note: " + std::to_string(database.frequencies.size() - members.frequencies.size()) +
+            " frequencies were solved by the earlier run (--resume): their member coefficients are in the CSVs "
+            "only, not in " + netcdf.filename().string());
+      }
+      say("wrote the member coefficients into " + netcdf.string());
     }
     return status;
   } catch (const InputError& error) {

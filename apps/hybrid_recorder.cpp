@@ -14,6 +14,7 @@ HybridRecorder::HybridRecorder(const SpaceFrameMesh& meshed, const bem::Environm
                                const std::filesystem::path& out, bool append)
     : meshed_(meshed), environment_(environment), reference_point_(reference_point), axes_(hybrid::member_axes(meshed)) {
   database_.heading_deg = heading_deg;
+  netcdf_members_.axes = axes_;
   writer_ = std::make_unique<io::MemberWriter>(out, heading_deg, append);
 }
 
@@ -30,6 +31,7 @@ void HybridRecorder::operator()(const bem::FrequencyResult& result) {
   const auto forms = hybrid::morison_forms(shares, axes_, environment_, database_.heading_deg);
   const auto corrections = hybrid::moment_corrections(shares, axes_, environment_, reference_point_);
   writer_->write(shares, forms, corrections);
+  netcdf_members_.frequencies.push_back({shares, forms, corrections});
   database_.frequencies.push_back(std::move(shares));
 }
 

@@ -7,6 +7,7 @@
 #include "hybrid/assembly.hpp"
 #include "hybrid/member_axes.hpp"
 #include "io/member_writers.hpp"
+#include "io/netcdf_writer.hpp"
 #include "mesher/spaceframe_mesher.hpp"
 
 #include <filesystem>
@@ -25,6 +26,10 @@ class HybridRecorder final {
   void operator()(const bem::FrequencyResult& result);
   [[nodiscard]] const hybrid::MemberDatabase& database() const { return database_; }
   [[nodiscard]] const std::vector<hybrid::MemberAxis>& axes() const { return axes_; }
+  /// Every frequency's groups, Morison forms and moment corrections as written to the CSVs, for
+  /// NAME.nc (io::write_netcdf); the frequencies of this run only (not those of an earlier run
+  /// that --resume continues).
+  [[nodiscard]] const io::NetCdfMembers& netcdf_members() const { return netcdf_members_; }
   /// The member files written.
   [[nodiscard]] std::vector<std::filesystem::path> paths() const { return writer_->paths(); }
 
@@ -34,6 +39,7 @@ class HybridRecorder final {
   Vec3 reference_point_;
   std::vector<hybrid::MemberAxis> axes_;
   hybrid::MemberDatabase database_;
+  io::NetCdfMembers netcdf_members_;
   std::unique_ptr<io::MemberWriter> writer_;
 };
 

@@ -2,9 +2,8 @@
 // and docs/file_formats.md. Uses the netCDF C API (Debian's libnetcdf).
 #include "io/netcdf_writer.hpp"
 
+#include "io/netcdf_file.hpp"
 #include "mesher/errors.hpp"
-
-#include <netcdf.h>
 
 #include <algorithm>
 #include <cmath>
@@ -22,80 +21,11 @@ namespace tethys::io {
 namespace {
 
 namespace fs = std::filesystem;
+using netcdf::nan;
+using netcdf::NcFile;
 
-constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr const char* dof_names[6] = {"Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"};
-
-/// An open NetCDF file; closes it on destruction. Every library error becomes runtime_error.
-class NcFile final {
- public:
-  explicit NcFile(const fs::path& path) : path_(path.string()) {
-    const int status = nc_create(path_.c_str(), NC_NETCDF4 | NC_CLOBBER, &id_);
-    if (status != NC_NOERR) {
-      id_ = -1;
-      throw InputError("cannot create " + path_ + ": " + nc_strerror(status));
-    }
-  }
-  ~NcFile() {
-    if (id_ >= 0) nc_close(id_);
-  }
-  NcFile(const NcFile&) = delete;
-  NcFile& operator=(const NcFile&) = delete;
-
-  void close() {
-    const int status = nc_close(id_);
-    id_ = -1;
-    check(status, "closing the file");
-  }
-
-  int dimension(const char* name, std::size_t length) {
-    int dim = -1;
-    check(nc_def_dim(id_, name, length, &dim), std::string("defining dimension ") + name);
-    return dim;
-  }
-
-  /// A double variable over `dims` (empty = scalar), NaN as _FillValue (as xarray writes floats)
-  /// unless `fill` is false (index coordinates, which CF says have no missing values).
-  int doubles(const char* name, const std::vector<int>& dims, const std::vector<double>& values, bool fill = true) {
-    const int var = define(name, NC_DOUBLE, dims);
-    if (fill) check(nc_def_var_fill(id_, var, 0, &nan), std::string("setting the fill value of ") + name);
-    check(nc_put_var_double(id_, var, values.data()), std::string("writing ") + name);
-    return var;
-  }
-
-  /// A variable-length string variable over `dims` (empty = scalar), as xarray writes str arrays.
-  int strings(const char* name, const std::vector<int>& dims, const std::vector<std::string>& values) {
-    const int var = define(name, NC_STRING, dims);
-    std::vector<const char*> pointers;
-    for (const std::string& v : values) pointers.push_back(v.c_str());
-    check(nc_put_var_string(id_, var, pointers.data()), std::string("writing ") + name);
-    return var;
-  }
-
-  /// Text attribute; var = NC_GLOBAL for the file's.
-  void attribute(int var, const char* name, const std::string& text) {
-    check(nc_put_att_text(id_, var, name, text.size(), text.c_str()), std::string("writing attribute ") + name);
-  }
-  void attribute(int var, const char* name, double value) {
-    check(nc_put_att_double(id_, var, name, NC_DOUBLE, 1, &value), std::string("writing attribute ") + name);
-  }
-
- private:
-  int define(const char* name, nc_type type, const std::vector<int>& dims) {
-    int var = -1;
-    check(nc_def_var(id_, name, type, static_cast<int>(dims.size()), dims.data(), &var),
-          std::string("defining variable ") + name);
-    return var;
-  }
-
-  void check(int status, const std::string& what) const {
-    if (status != NC_NOERR) throw std::runtime_error("writing " + path_ + ": " + what + ": " + nc_strerror(status));
-  }
-
-  std::string path_;
-  int id_{-1};
-};
 
 /// One ω of the dataset: a solved frequency, or an added-mass limit (ω = 0 or ∞) of the database.
 struct Row {
@@ -114,9 +44,49 @@ std::optional<bem::Vec6c> at(const std::vector<bem::Vec6c>& v, std::size_t h) {
   return v[h];
 }
 
+/// Mean drift [motion_condition = fixed, free][ω][heading][influenced_dof], real, per unit wave
+/// amplitude squared; NaN where not computed (limit rows, a condition not solved) and, for the far
+/// field, in heave, roll and pitch, which the momentum relations (Maruo 1960, Newman 1967) do not
+/// give. Left out when no frequency has it.
+void write_drift(NcFile& nc, const netcdf::DatasetFrame& frame, const char* name, const char* long_name,
+                 const char* description, bem::FrequencyResult::MeanDriftSet bem::FrequencyResult::*drift,
+                 bool far_field, int& d_condition) {
+  const std::size_t n = frame.rows.size(), nh = frame.headings;
+  if (nh == 0) return;
+  std::vector<double> values(2 * n * nh * 6, nan);
+  bool any = false;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!frame.rows[k]) continue;
+    const bem::FrequencyResult::MeanDriftSet& set = frame.rows[k]->*drift;
+    for (std::size_t condition = 0; condition < 2; ++condition) {
+      const std::vector<bem::Vec6>& by_heading = condition == 0 ? set.fixed : set.floating;
+      if (by_heading.empty()) continue;
+      any = true;
+      for (std::size_t h = 0; h < nh; ++h) {
+        for (std::size_t i = 0; i < 6; ++i) {
+          if (far_field && i >= 2 && i <= 4) continue;
+          values[((condition * n + k) * nh + h) * 6 + i] = by_heading[h](static_cast<Eigen::Index>(i));
+        }
+      }
+    }
+  }
+  if (!any) return;
+  if (d_condition < 0) {
+    d_condition = nc.dimension("motion_condition", 2);
+    const int var = nc.strings("motion_condition", {d_condition}, {"fixed", "free"});
+    nc.attribute(var, "long_name", "Body held fixed, or freely floating with its RAOs");
+  }
+  const int var = nc.doubles(name, {d_condition, frame.omega, frame.wave_direction, frame.influenced_dof}, values);
+  nc.attribute(var, "long_name", long_name);
+  nc.attribute(var, "description", description);
+  nc.attribute(var, "units", "N/m^2 (Surge, Sway, Heave), N m/m^2 (Roll, Pitch, Yaw)");
+  nc.attribute(var, "coordinates", frame.frequency_coords);
+}
+
 }  // namespace
 
-void write_netcdf(const fs::path& file, const bem::HydroDatabase& db, const NetCdfOptions& options) {
+void write_netcdf(const fs::path& file, const bem::HydroDatabase& db, const NetCdfOptions& options,
+                  const NetCdfMembers* members) {
   const std::size_t n_headings = db.heading_deg.size();
 
   std::vector<Row> rows;
@@ -125,6 +95,13 @@ void write_netcdf(const fs::path& file, const bem::HydroDatabase& db, const NetC
     for (const std::vector<bem::Vec6c>* v : {&r.excitation_diffraction, &r.excitation_haskind, &r.froude_krylov}) {
       if (!v->empty() && v->size() != n_headings) {
         throw std::invalid_argument("write_netcdf: " + std::to_string(v->size()) + " excitation vectors for " +
+                                    std::to_string(n_headings) + " headings at omega = " + std::to_string(r.omega));
+      }
+    }
+    for (const std::vector<bem::Vec6>* v : {&r.drift_momentum.fixed, &r.drift_momentum.floating,
+                                            &r.drift_pressure.fixed, &r.drift_pressure.floating}) {
+      if (!v->empty() && v->size() != n_headings) {
+        throw std::invalid_argument("write_netcdf: " + std::to_string(v->size()) + " mean drift vectors for " +
                                     std::to_string(n_headings) + " headings at omega = " + std::to_string(r.omega));
       }
     }
@@ -283,6 +260,29 @@ void write_netcdf(const fs::path& file, const bem::HydroDatabase& db, const NetC
       nc.attribute(v, "long_name", "Center of buoyancy");
       nc.attribute(v, "units", "m");
     }
+
+    netcdf::DatasetFrame frame;
+    for (const Row& row : rows) frame.rows.push_back(row.result);
+    frame.headings = n_headings;
+    frame.omega = d_omega;
+    frame.wave_direction = d_dir;
+    frame.radiating_dof = d_rad;
+    frame.influenced_dof = d_inf;
+    frame.complex = d_complex;
+    frame.space_coordinate = d_space;
+    frame.conjugate = options.capytaine_time_convention;
+    frame.frequency_coords = frequency_coords;
+
+    // Mean drift, far field (WAMIT's NAME.8) and near field (NAME.9).
+    int d_condition = -1;
+    write_drift(nc, frame, "drift_force_far_field", "Mean drift force, far field (momentum)",
+                "Maruo-Newman momentum conservation; heave, roll and pitch are not given (NaN) [N/m^2, N m/m^2]",
+                &bem::FrequencyResult::drift_momentum, true, d_condition);
+    write_drift(nc, frame, "drift_force_near_field", "Mean drift force, near field (pressure integration)",
+                "Pinkster's direct pressure integration, all six components [N/m^2, N m/m^2]",
+                &bem::FrequencyResult::drift_pressure, false, d_condition);
+
+    if (members) netcdf::write_member_variables(nc, frame, *members);
 
     // Global attributes.
     nc.attribute(NC_GLOBAL, "title", "Tethys BEM results: " + db.name);

@@ -13,6 +13,31 @@
 //   excitation_force_haskind (same dims; Tethys's addition, the Haskind-relation excitation)
 //   hydrostatic_stiffness (influenced_dof, radiating_dof); displaced_volume, center_of_buoyancy
 //   when the hydrostatics are known (volume > 0).
+//   drift_force_far_field, drift_force_near_field (motion_condition, omega, wave_direction,
+//   influenced_dof): mean drift per unit wave amplitude squared [N/m², N m/m²], real, as NAME.8
+//   (momentum; heave, roll, pitch NaN) and NAME.9 (pressure); motion_condition = "fixed" "free"
+//   (NaN for a condition not solved); written when the database has drift. Not a Capytaine variable
+//   (Capytaine's dataset has no drift); the names say which of its two estimates each is.
+// With NetCdfMembers (tethys solve MODEL.yaml), the hybrid step's coefficients, the numbers of
+// members_A/B/X.csv, members_morison.csv and moment_corrections.csv:
+//   member(member): the model's member ids (int, ascending; 0 = panels of no member), with
+//   member_name and member_kind ("panels", or "morison" for Morison-only members, which are not
+//   part of the BEM totals) as coordinates; segment(segment) = 0..max-1; member_axis = e1 e2 e3
+//   member_added_mass, member_radiation_damping (omega, member, radiating_dof, influenced_dof)
+//   member_excitation_force (complex, omega, wave_direction, member, influenced_dof)
+//   segment_added_mass, segment_radiation_damping (omega, member, segment, radiating_dof, influenced_dof)
+//   segment_excitation_force (complex, omega, wave_direction, member, segment, influenced_dof)
+//   morison_ca, morison_added_mass_per_length, morison_damping_per_length
+//   (omega, member, segment, member_axis); morison_cm, morison_force_per_length
+//   (complex, omega, wave_direction, member, segment, member_axis)
+//   moment_correction_added_mass, moment_correction_radiation_damping (omega, member, segment,
+//   radiating_dof, space_coordinate); moment_correction_excitation (complex, omega,
+//   wave_direction, member, segment, space_coordinate)
+//   segment_axis_start, segment_axis_end, moment_correction_point (member, segment,
+//   space_coordinate); segment_length, segment_displaced_volume (member, segment);
+//   member_frame (member, space_coordinate, member_axis): e1, e2, e3 as columns.
+// Index mapping and time convention as for the body's variables; a member with fewer segments, a
+// segment without a Morison form, and the frequencies the member data lack are NaN.
 // The same values are global attributes rho, g, water_depth, body_name.
 //
 // Index mapping. Tethys's A(i, j) is the force in mode i due to a unit motion in mode j (row =
@@ -40,8 +65,12 @@
 #pragma once
 
 #include "bem/results.hpp"
+#include "hybrid/member_axes.hpp"
+#include "hybrid/member_shares.hpp"
+#include "hybrid/morison_form.hpp"
 
 #include <filesystem>
+#include <vector>
 
 namespace tethys::io {
 
@@ -50,12 +79,26 @@ struct NetCdfOptions {
   bool capytaine_time_convention{true};
 };
 
+/// The hybrid step's results of a run, as members_*.csv and moment_corrections.csv get them
+/// (apps/hybrid_recorder): SI, about the body reference point, per unit wave amplitude, e^{iωt}.
+struct NetCdfMembers {
+  std::vector<hybrid::MemberAxis> axes;  ///< the model's members: names, kinds, frames
+  struct Frequency {
+    hybrid::MemberFrequencyShares shares;               ///< lumping groups, per member and segment
+    std::vector<hybrid::MorisonForm> forms;             ///< per segment with an axis
+    std::vector<hybrid::MomentCorrection> corrections;  ///< per group
+  };
+  /// Any order; each matched to the database frequency of the same ω (to 1e-9 relative).
+  std::vector<Frequency> frequencies;
+};
+
 /// Writes `database` to `file` (NetCDF-4/HDF5), first as FILE.tmp, then renamed over FILE, so a
-/// reader never sees a half-written file. Throws tethys::InputError when the file cannot be
-/// created, std::invalid_argument for a database that cannot be laid out (two frequencies with the
-/// same ω, excitation vectors of another length than heading_deg), std::runtime_error when the
-/// NetCDF library fails.
+/// reader never sees a half-written file; with `members`, the member variables too. Throws
+/// tethys::InputError when the file cannot be created, std::invalid_argument for data that cannot
+/// be laid out (two frequencies with the same ω, excitation or drift vectors of another length than
+/// heading_deg, member data at an ω the database lacks or twice, a member segment twice at one ω),
+/// std::runtime_error when the NetCDF library fails.
 void write_netcdf(const std::filesystem::path& file, const bem::HydroDatabase& database,
-                  const NetCdfOptions& options = {});
+                  const NetCdfOptions& options = {}, const NetCdfMembers* members = nullptr);
 
 }  // namespace tethys::io

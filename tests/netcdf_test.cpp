@@ -4,6 +4,7 @@
 // opened with Debian's python3-xarray as a Capytaine user would, and written by `tethys solve`.
 #include "io/netcdf_writer.hpp"
 
+#include "io/wamit_drift_reader.hpp"
 #include "io/wamit_reader.hpp"
 #include "mesher/errors.hpp"
 
@@ -247,6 +248,10 @@ TEST(NetCdf, CapytaineLayoutReadBackWithTheCApi) {
   const std::vector<double> c = nc.doubles("hydrostatic_stiffness");
   EXPECT_EQ(c[2 * 6 + 4], 35.0) << "[influenced Heave][radiating Pitch] = C35";
   EXPECT_EQ(nc.doubles("displaced_volume"), (std::vector<double>{2.5}));
+  for (const char* absent : {"drift_force_far_field", "drift_force_near_field", "motion_condition", "member",
+                             "member_added_mass", "morison_ca", "moment_correction_added_mass"}) {
+    EXPECT_FALSE(nc.has(absent)) << absent << ": not computed, left out";
+  }
 
   // Tethys's own convention on request.
   NetCdfOptions wamit_phases;
@@ -272,6 +277,292 @@ TEST(NetCdf, BadDatabasesAndUnwritableFilesAreRefused) {
     EXPECT_NE(std::string(error.what()).find("dir.nc"), std::string::npos) << error.what();
   }
   EXPECT_TRUE(fs::is_empty(dir)) << "nothing left behind";
+  fs::remove_all(dir);
+}
+
+/// probe_database() with mean drift: both conditions at ω = 1.5, the body held fixed only at
+/// ω = 0.5; entries that reveal a swapped index: F_i = 1000 c + 100 k + 10 h + i + 1.
+bem::HydroDatabase probe_with_drift() {
+  bem::HydroDatabase db = probe_database();
+  for (bem::FrequencyResult& r : db.frequencies) {
+    const double k = r.omega == 0.5 ? 0 : 1;
+    for (int condition = 0; condition < (k == 0 ? 1 : 2); ++condition) {
+      for (std::size_t h = 0; h < 2; ++h) {
+        bem::Vec6 momentum, pressure;
+        for (int i = 0; i < 6; ++i) {
+          momentum(i) = 1000.0 * condition + 100.0 * k + 10.0 * static_cast<double>(h) + i + 1;
+          pressure(i) = -momentum(i) - 0.5;
+        }
+        (condition == 0 ? r.drift_momentum.fixed : r.drift_momentum.floating).push_back(momentum);
+        (condition == 0 ? r.drift_pressure.fixed : r.drift_pressure.floating).push_back(pressure);
+      }
+    }
+  }
+  return db;
+}
+
+TEST(NetCdf, MeanDriftFarAndNearFieldFixedAndFree) {
+  const fs::path dir = fresh_directory("drift");
+  const bem::HydroDatabase db = probe_with_drift();
+  write_netcdf(dir / "probe.nc", db);
+  const NcReader nc(dir / "probe.nc");
+  EXPECT_EQ(nc.strings("motion_condition"), (Names{"fixed", "free"}));
+  for (const char* name : {"drift_force_far_field", "drift_force_near_field"}) {
+    EXPECT_EQ(nc.dims(name), (Names{"motion_condition", "omega", "wave_direction", "influenced_dof"})) << name;
+    EXPECT_NE(nc.text_attribute(name, "units").find("N/m^2"), std::string::npos) << name;
+  }
+  const std::vector<double> far = nc.doubles("drift_force_far_field"), near = nc.doubles("drift_force_near_field");
+  ASSERT_EQ(far.size(), 2u * 3 * 2 * 6);
+  // [condition][k][h][i]; rows ω = 0.5 (db.frequencies[1]), 1.5 (db.frequencies[0]), ∞ (limit).
+  for (std::size_t condition = 0; condition < 2; ++condition) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      const bem::FrequencyResult* r = k == 0 ? &db.frequencies[1] : k == 1 ? &db.frequencies[0] : nullptr;
+      for (std::size_t h = 0; h < 2; ++h) {
+        for (std::size_t i = 0; i < 6; ++i) {
+          const std::size_t at = ((condition * 3 + k) * 2 + h) * 6 + i;
+          const std::string where = "condition " + std::to_string(condition) + " k " + std::to_string(k) + " h " +
+                                    std::to_string(h) + " i " + std::to_string(i);
+          const std::vector<bem::Vec6>* momentum =
+              r ? (condition == 0 ? &r->drift_momentum.fixed : &r->drift_momentum.floating) : nullptr;
+          const std::vector<bem::Vec6>* pressure =
+              r ? (condition == 0 ? &r->drift_pressure.fixed : &r->drift_pressure.floating) : nullptr;
+          if (!momentum || momentum->empty()) {  // the ω = ∞ limit; the free body at ω = 0.5
+            EXPECT_TRUE(std::isnan(far[at]) && std::isnan(near[at])) << "not computed: NaN; " << where;
+            continue;
+          }
+          const auto e = static_cast<Eigen::Index>(i);
+          EXPECT_EQ(near[at], (*pressure)[h](e)) << where;
+          if (i >= 2 && i <= 4) {
+            EXPECT_TRUE(std::isnan(far[at])) << "the far field gives no heave, roll, pitch; " << where;
+          } else {
+            EXPECT_EQ(far[at], (*momentum)[h](e)) << where;
+          }
+        }
+      }
+    }
+  }
+  // Only the body held fixed: the free rows are NaN, the variables are still there.
+  bem::HydroDatabase fixed_only = probe_with_drift();
+  for (bem::FrequencyResult& r : fixed_only.frequencies) r.drift_momentum.floating.clear();
+  write_netcdf(dir / "fixed.nc", fixed_only);
+  const std::vector<double> fixed_far = NcReader(dir / "fixed.nc").doubles("drift_force_far_field");
+  EXPECT_EQ(fixed_far[0], db.frequencies[1].drift_momentum.fixed[0](0));
+  EXPECT_TRUE(std::isnan(fixed_far[3 * 2 * 6 + 2 * 6])) << "free, ω = 1.5, heading 0, surge";
+  // Wrong count of drift vectors.
+  bem::HydroDatabase bad = probe_with_drift();
+  bad.frequencies[0].drift_pressure.fixed.pop_back();
+  EXPECT_THROW(write_netcdf(dir / "bad.nc", bad), std::invalid_argument);
+  EXPECT_FALSE(fs::exists(dir / "bad.nc")) << "refused before anything is written";
+  fs::remove_all(dir);
+}
+
+/// Member data for probe_database() at ω = 1.5 only: a hull group without an axis (member 0), a
+/// column (1) in two segments and a Morison-only brace (2); every entry distinct.
+NetCdfMembers probe_members() {
+  NetCdfMembers members;
+  hybrid::MemberAxis column, brace;
+  column.id = 1;
+  column.name = "column";
+  column.frame << 0, 1, 0, 0, 0, 1, 1, 0, 0;  // e1 = z, e2 = x, e3 = y
+  column.segments = 2;
+  brace.id = 2;
+  brace.name = "brace";
+  brace.morison_only = true;
+  members.axes = {column, brace};
+  NetCdfMembers::Frequency f;
+  f.shares.omega = 1.5;
+  for (const auto& [member, segment] : std::vector<std::pair<int, int>>{{0, 0}, {1, 0}, {1, 1}, {2, 0}}) {
+    hybrid::MemberShare g;
+    g.member = member;
+    g.segment = segment;
+    const double base = 10000.0 * member + 1000.0 * segment;
+    for (int i = 0; i < 6; ++i) {
+      for (int j = 0; j < 6; ++j) {
+        g.added_mass(i, j) = base + 10.0 * (i + 1) + (j + 1);
+        g.radiation_damping(i, j) = -g.added_mass(i, j) - 0.25;
+      }
+    }
+    for (std::size_t h = 0; h < 2; ++h) {
+      bem::Vec6c x;
+      for (int i = 0; i < 6; ++i) x(i) = cd(base + i + 1, 0.5 + static_cast<double>(h) + i);
+      g.excitation.push_back(x);
+    }
+    f.shares.groups.push_back(g);
+    hybrid::MomentCorrection c;
+    c.member = member;
+    c.segment = segment;
+    c.point = Vec3(member, segment, -base);
+    for (int r = 0; r < 3; ++r) {
+      for (int j = 0; j < 6; ++j) {
+        c.added_mass(r, j) = base + 10.0 * (r + 1) + (j + 1) + 0.125;
+        c.radiation_damping(r, j) = -c.added_mass(r, j);
+      }
+    }
+    for (std::size_t h = 0; h < 2; ++h) c.excitation.push_back(hybrid::Vec3c(cd(base, 1.0 + static_cast<double>(h)), cd(2, 3), cd(4, 5)));
+    f.corrections.push_back(c);
+    if (member == 0) continue;  // no axis, no Morison form
+    hybrid::MorisonForm m;
+    m.member = member;
+    m.segment = segment;
+    m.a = Vec3(member, 0, -10.0 + segment);
+    m.b = Vec3(member, 0, -9.0 + segment);
+    m.length = 1.0 + 0.5 * segment;
+    m.displaced_volume = base + 3.0;
+    for (int a = 0; a < 3; ++a) {
+      m.ca(a) = base + 0.1 * (a + 1);
+      m.added_mass_per_length(a, a) = base + 100.0 * (a + 1);
+      m.damping_per_length(a, a) = base + 200.0 * (a + 1);
+    }
+    m.added_mass_per_length(0, 1) = 1e9;  // off the diagonal: not written
+    for (std::size_t h = 0; h < 2; ++h) {
+      m.cm.push_back(hybrid::Vec3c(cd(2.0, -0.1 - static_cast<double>(h)), cd(std::nan(""), std::nan("")), cd(base, 7)));
+      m.force_per_length.push_back(hybrid::Vec3c(cd(1, 2), cd(3, 4 + static_cast<double>(h)), cd(base, -5)));
+    }
+    f.forms.push_back(m);
+  }
+  members.frequencies.push_back(f);
+  return members;
+}
+
+TEST(NetCdf, MemberVariablesOnAMemberSegmentGrid) {
+  const fs::path dir = fresh_directory("members");
+  const bem::HydroDatabase db = probe_database();
+  const NetCdfMembers members = probe_members();
+  write_netcdf(dir / "probe.nc", db, {}, &members);
+  EXPECT_FALSE(fs::exists(dir / "probe.nc.tmp"));
+  const NcReader nc(dir / "probe.nc");
+  EXPECT_EQ(nc.doubles("member"), (std::vector<double>{0, 1, 2}));
+  EXPECT_EQ(nc.strings("member_name"), (Names{"hull", "column", "brace"}));
+  EXPECT_EQ(nc.strings("member_kind"), (Names{"panels", "panels", "morison"}));
+  EXPECT_EQ(nc.doubles("segment"), (std::vector<double>{0, 1}));
+  EXPECT_EQ(nc.strings("member_axis"), (Names{"e1", "e2", "e3"}));
+  EXPECT_EQ(nc.dims("member_added_mass"), (Names{"omega", "member", "radiating_dof", "influenced_dof"}));
+  EXPECT_EQ(nc.dims("member_excitation_force"), (Names{"complex", "omega", "wave_direction", "member", "influenced_dof"}));
+  EXPECT_EQ(nc.dims("segment_added_mass"), (Names{"omega", "member", "segment", "radiating_dof", "influenced_dof"}));
+  EXPECT_EQ(nc.dims("morison_ca"), (Names{"omega", "member", "segment", "member_axis"}));
+  EXPECT_EQ(nc.dims("morison_cm"), (Names{"complex", "omega", "wave_direction", "member", "segment", "member_axis"}));
+  EXPECT_EQ(nc.dims("moment_correction_added_mass"),
+            (Names{"omega", "member", "segment", "radiating_dof", "space_coordinate"}));
+  EXPECT_EQ(nc.dims("segment_length"), (Names{"member", "segment"}));
+  EXPECT_NE(nc.text_attribute("member_added_mass", "coordinates").find("member_name"), std::string::npos);
+
+  const NetCdfMembers::Frequency& f = members.frequencies[0];
+  const auto group = [&](int member, int segment) -> const hybrid::MemberShare& {
+    for (const hybrid::MemberShare& g : f.shares.groups) {
+      if (g.member == member && g.segment == segment) return g;
+    }
+    throw std::logic_error("no group");
+  };
+  // ω rows: 0.5 (no member data: NaN), 1.5, ∞ (NaN). Members 0, 1, 2; segments 0, 1.
+  const std::vector<double> a_m = nc.doubles("member_added_mass"), b_m = nc.doubles("member_radiation_damping");
+  const std::vector<double> a_s = nc.doubles("segment_added_mass"), x_m = nc.doubles("member_excitation_force");
+  const std::vector<double> x_s = nc.doubles("segment_excitation_force");
+  for (std::size_t at = 0; at < 3 * 36; ++at) EXPECT_TRUE(std::isnan(a_m[at])) << "ω = 0.5 has no member data";
+  for (int m = 0; m < 3; ++m) {
+    for (int i = 0; i < 6; ++i) {
+      for (int j = 0; j < 6; ++j) {
+        const std::size_t at = ((1 * 3 + static_cast<std::size_t>(m)) * 6 + static_cast<std::size_t>(j)) * 6 +
+                               static_cast<std::size_t>(i);
+        const double sum = m == 1 ? group(1, 0).added_mass(i, j) + group(1, 1).added_mass(i, j) : group(m, 0).added_mass(i, j);
+        EXPECT_EQ(a_m[at], sum) << "member " << m << " A" << i + 1 << j + 1 << ": the segments summed";
+        EXPECT_EQ(b_m[at], m == 1 ? group(1, 0).radiation_damping(i, j) + group(1, 1).radiation_damping(i, j)
+                                  : group(m, 0).radiation_damping(i, j));
+        EXPECT_TRUE(std::isnan(a_m[(2 * 3 + static_cast<std::size_t>(m)) * 36])) << "ω = ∞ row";
+        for (int s = 0; s < 2; ++s) {
+          const std::size_t as = (((1 * 3 + static_cast<std::size_t>(m)) * 2 + static_cast<std::size_t>(s)) * 6 +
+                                  static_cast<std::size_t>(j)) * 6 + static_cast<std::size_t>(i);
+          if (m != 1 && s == 1) {
+            EXPECT_TRUE(std::isnan(a_s[as])) << "member " << m << " has one segment";
+          } else {
+            EXPECT_EQ(a_s[as], group(m, s).added_mass(i, j)) << m << " " << s;
+          }
+        }
+      }
+      for (std::size_t h = 0; h < 2; ++h) {
+        const std::size_t at = ((1 * 2 + h) * 3 + static_cast<std::size_t>(m)) * 6 + static_cast<std::size_t>(i);
+        const cd sum = m == 1 ? group(1, 0).excitation[h](i) + group(1, 1).excitation[h](i) : group(m, 0).excitation[h](i);
+        EXPECT_EQ(x_m[at], sum.real());
+        EXPECT_EQ(x_m[3 * 2 * 3 * 6 + at], -sum.imag()) << "Capytaine's convention: conjugated";
+        const std::size_t as = (((1 * 2 + h) * 3 + static_cast<std::size_t>(m)) * 2 + 0) * 6 + static_cast<std::size_t>(i);
+        EXPECT_EQ(x_s[as], group(m, 0).excitation[h](i).real());
+      }
+    }
+  }
+  // Morison form: [k][m][s][axis] and [complex][k][h][m][s][axis]; the hull has none (NaN).
+  const std::vector<double> ca = nc.doubles("morison_ca"), ma = nc.doubles("morison_added_mass_per_length");
+  const std::vector<double> mb = nc.doubles("morison_damping_per_length"), cm = nc.doubles("morison_cm");
+  const std::vector<double> fl = nc.doubles("morison_force_per_length");
+  const std::vector<double> length = nc.doubles("segment_length"), start = nc.doubles("segment_axis_start");
+  const std::vector<double> volume = nc.doubles("segment_displaced_volume");
+  const std::size_t cm_im = 3 * 2 * 3 * 2 * 3;
+  for (const hybrid::MorisonForm& form : f.forms) {
+    const auto m = static_cast<std::size_t>(form.member), s = static_cast<std::size_t>(form.segment);
+    EXPECT_EQ(length[m * 2 + s], form.length);
+    EXPECT_EQ(volume[m * 2 + s], form.displaced_volume);
+    EXPECT_EQ(start[(m * 2 + s) * 3 + 2], form.a.z());
+    for (std::size_t a = 0; a < 3; ++a) {
+      const auto e = static_cast<Eigen::Index>(a);
+      const std::size_t at = ((1 * 3 + m) * 2 + s) * 3 + a;
+      EXPECT_EQ(ca[at], form.ca(e));
+      EXPECT_EQ(ma[at], form.added_mass_per_length(e, e)) << "the diagonal";
+      EXPECT_EQ(mb[at], form.damping_per_length(e, e));
+      for (std::size_t h = 0; h < 2; ++h) {
+        const std::size_t ah = (((1 * 2 + h) * 3 + m) * 2 + s) * 3 + a;
+        if (a == 1) {
+          EXPECT_TRUE(std::isnan(cm[ah]) && std::isnan(cm[cm_im + ah])) << "no acceleration along e2: NaN";
+        } else {
+          EXPECT_EQ(cm[ah], form.cm[h](e).real());
+          EXPECT_EQ(cm[cm_im + ah], -form.cm[h](e).imag()) << "conjugated";
+        }
+        EXPECT_EQ(fl[cm_im + ah], -form.force_per_length[h](e).imag());
+      }
+    }
+  }
+  EXPECT_TRUE(std::isnan(ca[(1 * 3 + 0) * 2 * 3])) << "the hull group has no Morison form";
+  EXPECT_TRUE(std::isnan(length[0]));
+  // Moment corrections: [k][m][s][j][xyz] = ΔM(xyz, j); [complex][k][h][m][s][xyz].
+  const std::vector<double> mca = nc.doubles("moment_correction_added_mass");
+  const std::vector<double> mcb = nc.doubles("moment_correction_radiation_damping");
+  const std::vector<double> mcx = nc.doubles("moment_correction_excitation"), point = nc.doubles("moment_correction_point");
+  for (const hybrid::MomentCorrection& c : f.corrections) {
+    const auto m = static_cast<std::size_t>(c.member), s = static_cast<std::size_t>(c.segment);
+    for (int r = 0; r < 3; ++r) {
+      EXPECT_EQ(point[(m * 2 + s) * 3 + static_cast<std::size_t>(r)], c.point(r));
+      for (int j = 0; j < 6; ++j) {
+        const std::size_t at = (((1 * 3 + m) * 2 + s) * 6 + static_cast<std::size_t>(j)) * 3 + static_cast<std::size_t>(r);
+        EXPECT_EQ(mca[at], c.added_mass(r, j)) << m << s << r << j;
+        EXPECT_EQ(mcb[at], c.radiation_damping(r, j));
+      }
+      for (std::size_t h = 0; h < 2; ++h) {
+        const std::size_t ah = (((1 * 2 + h) * 3 + m) * 2 + s) * 3 + static_cast<std::size_t>(r);
+        EXPECT_EQ(mcx[ah], c.excitation[h](r).real());
+        EXPECT_EQ(mcx[cm_im + ah], -c.excitation[h](r).imag());
+      }
+    }
+  }
+  // Member axes as columns: member_frame[m][xyz][axis]; NaN for the hull (no axis).
+  const std::vector<double> frame = nc.doubles("member_frame");
+  EXPECT_EQ(frame[1 * 9 + 2 * 3 + 0], 1.0) << "column e1 = z";
+  EXPECT_EQ(frame[1 * 9 + 0 * 3 + 1], 1.0) << "column e2 = x";
+  EXPECT_TRUE(std::isnan(frame[0]));
+
+  // Refused: member data at an ω the database lacks, a segment twice, a wrong heading count.
+  NetCdfMembers bad = probe_members();
+  bad.frequencies[0].shares.omega = 2.0;
+  EXPECT_THROW(write_netcdf(dir / "bad.nc", db, {}, &bad), std::invalid_argument);
+  bad = probe_members();
+  bad.frequencies[0].shares.groups.push_back(bad.frequencies[0].shares.groups[1]);
+  EXPECT_THROW(write_netcdf(dir / "bad.nc", db, {}, &bad), std::invalid_argument);
+  bad = probe_members();
+  bad.frequencies[0].forms[0].cm.pop_back();
+  EXPECT_THROW(write_netcdf(dir / "bad.nc", db, {}, &bad), std::invalid_argument);
+  EXPECT_FALSE(fs::exists(dir / "bad.nc"));
+  EXPECT_FALSE(fs::exists(dir / "bad.nc.tmp")) << "the temporary file is removed";
+  // No member groups: no member variables.
+  const NetCdfMembers none;
+  write_netcdf(dir / "none.nc", db, {}, &none);
+  EXPECT_FALSE(NcReader(dir / "none.nc").has("member_added_mass"));
+  EXPECT_EQ(NcReader(dir / "none.nc").dimension("member"), 0u);
   fs::remove_all(dir);
 }
 
