@@ -10,6 +10,7 @@
 #include "hybrid/assembly.hpp"
 #include "hybrid/member_loads.hpp"
 #include "hybrid/model_axes.hpp"
+#include "io/mesh_picture.hpp"
 #include "io/model_reader.hpp"
 #include "io/motion_writers.hpp"
 #include "io/report_writer.hpp"
@@ -28,6 +29,7 @@
 #include <exception>
 #include <filesystem>
 #include <numbers>
+#include <map>
 #include <optional>
 
 namespace tethys::cli {
@@ -414,6 +416,15 @@ io::Report demo_report(const AnalysisRun& run, const std::string& model_path, do
   const MeshQuality& q = run.meshed.quality;
   const bem::Environment& env = run.hydro.environment;
   report.title = "Tethys demo: " + model.name;
+  // The mesh as solved, coloured by member, so the panel-to-member table can be seen.
+  std::map<int, std::string> names;
+  for (const MemberTableRow& row : run.meshed.members) {
+    names[row.member_id] = row.name.empty() ? "member " + std::to_string(row.member_id)
+                                            : row.name + " (" + std::to_string(row.member_id) + ")";
+  }
+  report.figures.push_back({"Mesh: " + std::to_string(q.hull_panels) + " hull panels and " + std::to_string(q.lid_panels) +
+                                " lid panels (grey), coloured by member",
+                            io::mesh_picture_svg(run.meshed.mesh, names)});
   report.notes.push_back("Model " + model_path + ", analysed by 'tethys demo' with a coarser panelling than the model's own (" +
                          std::to_string(demo_circumferential) + " panels around a column, " + general(demo_target_length) +
                          " m along the members, " + general(demo_surface_length) +

@@ -162,6 +162,10 @@ std::string report_html(const Report& report) {
        << "figure{margin:1em 0}\n</style>\n</head>\n<body>\n";
   html << "<h1>" << escape_html(report.title) << "</h1>\n";
   for (const std::string& note : report.notes) html << "<p>" << escape_html(note) << "</p>\n";
+  for (const Figure& figure : report.figures) {
+    if (!figure.title.empty()) html << "<h2>" << escape_html(figure.title) << "</h2>\n";
+    html << "<figure>\n" << figure.svg << "</figure>\n";
+  }
   for (const Table& table : report.tables) write_table(html, table);
   if (!report.plots.empty()) html << "<h2>Plots</h2>\n";
   for (const Plot& plot : report.plots) html << "<figure>\n" << plot_svg(plot) << "</figure>\n";

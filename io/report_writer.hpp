@@ -28,9 +28,16 @@ struct Table {
   std::vector<std::vector<std::string>> rows;
 };
 
+/// A ready-made SVG picture (e.g. io/mesh_picture's) with a heading.
+struct Figure {
+  std::string title;
+  std::string svg;  ///< one <svg> element, written as it is
+};
+
 struct Report {
   std::string title;
   std::vector<std::string> notes;  ///< paragraphs under the title
+  std::vector<Figure> figures;     ///< written after the notes, before the tables
   std::vector<Table> tables;       ///< written before the plots
   std::vector<Plot> plots;
   std::vector<Table> trailing_tables;  ///< written after the plots (timings, ...)

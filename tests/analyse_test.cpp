@@ -164,7 +164,11 @@ TEST(AnalyseRun, DemoUsesTethysDataAndWritesTheReport) {
   EXPECT_NE(html.find("Run timings"), std::string::npos);
   std::size_t svgs = 0;
   for (std::size_t p = html.find("<svg "); p != std::string::npos; p = html.find("<svg ", p + 1)) ++svgs;
-  EXPECT_EQ(svgs, 4u);  // A33, B33, |X1| and |X3|, RAOs
+  EXPECT_EQ(svgs, 5u);  // the mesh picture; A33, B33, |X1| and |X3|, RAOs
+  // The mesh picture: the column's panels, tagged and named in the legend.
+  EXPECT_NE(html.find("coloured by member</h2>"), std::string::npos);
+  EXPECT_GT(html.find("data-member=\"1\""), html.find("Mesh: "));
+  EXPECT_NE(html.find(">column (1)</text>"), std::string::npos);
   EXPECT_TRUE(fs::exists(out / "raos.csv"));
   fs::remove_all(dir);
 }
