@@ -741,7 +741,293 @@ TEST(NetCdf, TethysSolveWritesNameNcAgreeingWithItsWamitFiles) {
     }
   }
   expect_close(c[2 * 6 + 2], wamit.hydrostatics.stiffness(2, 2), 0.0, "C33");
+  // The mean drift of the fixed box, as in box.9 (7 printed digits); a plain mesh has no members.
+  const WamitMeanDrift near = read_wamit_mean_drift(out / "box.9", WamitScales{});
+  const std::vector<double> drift = nc.doubles("drift_force_near_field");
+  ASSERT_EQ(drift.size(), 2u * 2 * 2 * 6);
+  for (std::size_t k = 0; k < 2; ++k) {
+    for (std::size_t h = 0; h < 2; ++h) {
+      for (std::size_t i = 0; i < 6; ++i) {
+        const double f = near.drift[k][h](static_cast<Eigen::Index>(i));
+        expect_close(drift[(k * 2 + h) * 6 + i], f, 1e-6 * near.drift[k][h].cwiseAbs().maxCoeff(),
+                     "near-field drift " + std::to_string(i + 1));
+      }
+    }
+  }
+  for (const char* absent : {"member", "member_name", "member_added_mass", "morison_ca", "moment_correction_point"}) {
+    EXPECT_FALSE(nc.has(absent)) << absent << ": no members in a mesh solve";
+  }
   EXPECT_NEAR(c[2 * 6 + 2], 1025 * 9.80665 * 4.0, 1e-6 * c[14]) << "ρ g × waterplane area 4 m²";
+  fs::remove_all(dir);
+}
+
+std::vector<std::vector<std::string>> read_csv(const fs::path& file) {
+  std::ifstream in(file);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<std::string> row;
+    std::stringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(cell);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+/// `key value` lines that a script printed.
+std::map<std::string, std::string> printed_values(const std::string& output) {
+  std::map<std::string, std::string> printed;
+  std::istringstream lines(output);
+  for (std::string line; std::getline(lines, line);) {
+    const std::size_t space = line.find(' ');
+    if (space != std::string::npos) printed[line.substr(0, space)] = line.substr(space + 1);
+  }
+  return printed;
+}
+
+// A column (3 segments) in 30 m of water with a Morison-only brace beside it (as in
+// hybrid_cli_test.cpp).
+constexpr const char* column_and_brace_yaml = R"(name: column_and_brace
+environment: {depth: 30}
+panelling: {circumferential: 16, target_length: 1.5, surface_length: 0.75, growth: 1.3}
+joints:
+  - {id: K, x: 0, y: 0, z: -10}
+  - {id: T, x: 0, y: 0, z: 2}
+  - {id: B1, x: 6, y: 0, z: -8}
+  - {id: B2, x: 6, y: 0, z: 2}
+members:
+  - {id: 1, name: column, joints: [K, T], section: {shape: circular, diameter: 4}, ends: [closed, open], segments: 3}
+  - {id: 2, name: brace, joints: [B1, B2], kind: morison, section: {shape: circular, diameter: 0.5}, morison: {cd: 1.0, ca: 1.0}}
+solve:
+  omega: [0.6, 1.2]
+  headings_deg: [0, 90]
+)";
+
+// What an xarray user does with the member and drift variables (Capytaine-style complex merge).
+constexpr const char* member_xarray_script = R"(
+import sys
+import numpy as np
+import xarray as xr
+
+ds = xr.open_dataset(sys.argv[1])
+def out(key, value):
+    print(key, repr(float(value)))
+def merged(name):
+    return ds[name].sel(complex="re") + 1j * ds[name].sel(complex="im")
+
+panels = ds.member_kind == "panels"
+scale = float(abs(ds.added_mass).max())
+out("sum_A", abs(ds.member_added_mass.where(panels).sum("member") - ds.added_mass).max() / scale)
+x = merged("excitation_force")
+out("sum_X", abs(merged("member_excitation_force").where(panels).sum("member") - x).max() / abs(x).max())
+out("segments_A", abs(ds.segment_added_mass.sum("segment") - ds.member_added_mass).max() / scale)
+out("A11", ds.member_added_mass.sel(omega=0.6, member=1, radiating_dof="Surge", influenced_dof="Surge"))
+out("ca2", ds.morison_ca.sel(omega=1.2, member=1, segment=2, member_axis="e2"))
+cm = merged("morison_cm").sel(omega=0.6, wave_direction=0.0, member=1, segment=0, member_axis="e2").item()
+out("cm2_re", cm.real)
+out("cm2_im", cm.imag)
+out("brace_segment1_nan", bool(np.isnan(ds.morison_ca.sel(member=2, segment=1)).all()))
+out("drift", ds.drift_force_near_field.sel(motion_condition="fixed", omega=0.6, wave_direction=0.0, influenced_dof="Surge"))
+out("free_nan", bool(np.isnan(ds.drift_force_near_field.sel(motion_condition="free")).all()))
+print("brace", str(ds.member_name.sel(member=2).values))
+print("coords", ",".join(n for n in ["member", "member_name", "member_kind", "segment", "member_axis", "motion_condition"] if n in ds.coords))
+)";
+
+TEST(NetCdf, TethysSolveModelWritesTheMemberCoefficientsOfItsCsvs) {
+  const fs::path dir = fresh_directory("solve_model");
+  std::ofstream(dir / "model.yaml") << column_and_brace_yaml;
+  const fs::path out = dir / "out";
+  const auto [status, output] = run(std::string("'") + TETHYS_BINARY + "' solve '" + (dir / "model.yaml").string() +
+                                    "' --out '" + out.string() + "' 2>&1");
+  ASSERT_EQ(status, 0) << output;
+  const fs::path file = out / "column_and_brace.nc";
+  ASSERT_TRUE(fs::exists(file)) << output;
+  EXPECT_FALSE(fs::exists(out / "column_and_brace.nc.tmp"));
+  const NcReader nc(file);
+  ASSERT_EQ(nc.doubles("omega"), (std::vector<double>{0.6, 1.2}));
+  ASSERT_EQ(nc.doubles("member"), (std::vector<double>{1, 2})) << "every panel belongs to the column";
+  EXPECT_EQ(nc.strings("member_name"), (Names{"column", "brace"}));
+  EXPECT_EQ(nc.strings("member_kind"), (Names{"panels", "morison"}));
+  ASSERT_EQ(nc.dimension("segment"), 3u);
+  const std::size_t nm = 2, ns = 3, nh = 2;
+  const auto member_index = [](const std::string& id) { return static_cast<std::size_t>(std::stoi(id) - 1); };
+  const auto omega_index = [](const std::string& w) { return std::stod(w) < 1 ? std::size_t{0} : std::size_t{1}; };
+  const auto heading_index = [](const std::string& b) { return std::stod(b) < 45 ? std::size_t{0} : std::size_t{1}; };
+  // The CSVs print 10 significant digits (%.10g): 5e-10 relative, with a little margin.
+  const auto expect_printed = [](double nc_value, const std::string& csv, const std::string& what) {
+    if (csv == "nan") {
+      EXPECT_TRUE(std::isnan(nc_value)) << what;
+      return;
+    }
+    const double printed = std::stod(csv);
+    EXPECT_NEAR(nc_value, printed, 5.1e-10 * std::abs(printed)) << what << ": " << csv;
+  };
+
+  // members_A.csv / members_B.csv: omega,member,i,j,value → member_added_mass[k][m][j][i].
+  const std::vector<double> a_m = nc.doubles("member_added_mass"), b_m = nc.doubles("member_radiation_damping");
+  std::size_t count = 0;
+  for (const auto& [csv, values] : {std::pair{"members_A.csv", &a_m}, std::pair{"members_B.csv", &b_m}}) {
+    for (const auto& row : read_csv(out / csv)) {
+      ASSERT_EQ(row.size(), 5u);
+      const std::size_t i = std::stoul(row[2]) - 1, j = std::stoul(row[3]) - 1;
+      expect_printed((*values)[((omega_index(row[0]) * nm + member_index(row[1])) * 6 + j) * 6 + i], row[4],
+                     std::string(csv) + " " + row[0] + " member " + row[1] + " " + row[2] + row[3]);
+      ++count;
+    }
+  }
+  EXPECT_EQ(count, 2u * 2 * 2 * 36) << "two files, two frequencies, two members, 36 entries";
+  // members_X.csv: omega,heading_deg,member,i,re,im → conjugated in the file.
+  const std::vector<double> x_m = nc.doubles("member_excitation_force");
+  const std::size_t x_im = 2 * nh * nm * 6;
+  for (const auto& row : read_csv(out / "members_X.csv")) {
+    const std::size_t at =
+        ((omega_index(row[0]) * nh + heading_index(row[1])) * nm + member_index(row[2])) * 6 + std::stoul(row[3]) - 1;
+    expect_printed(x_m[at], row[4], "Re X " + row[0] + " " + row[1] + " " + row[2] + " " + row[3]);
+    expect_printed(-x_m[x_im + at], row[5], "Im X (conjugate) " + row[0] + " " + row[1] + " " + row[2] + " " + row[3]);
+  }
+  // members_morison.csv, one row per segment and heading.
+  const std::vector<double> ca = nc.doubles("morison_ca"), ma = nc.doubles("morison_added_mass_per_length");
+  const std::vector<double> mb = nc.doubles("morison_damping_per_length"), cm = nc.doubles("morison_cm");
+  const std::vector<double> fl = nc.doubles("morison_force_per_length"), length = nc.doubles("segment_length");
+  const std::vector<double> start = nc.doubles("segment_axis_start"), end = nc.doubles("segment_axis_end");
+  const std::vector<double> volume = nc.doubles("segment_displaced_volume");
+  const std::size_t cm_im = 2 * nh * nm * ns * 3;
+  count = 0;
+  for (const auto& row : read_csv(out / "members_morison.csv")) {
+    ASSERT_EQ(row.size(), 33u);
+    const std::size_t k = omega_index(row[0]), h = heading_index(row[1]), s = std::stoul(row[3]);
+    const std::size_t g = member_index(row[2]) * ns + s;
+    const std::string where = row[0] + " " + row[1] + " member " + row[2] + " segment " + row[3];
+    for (std::size_t c = 0; c < 3; ++c) {
+      expect_printed(start[g * 3 + c], row[4 + c], "axis start " + where);
+      expect_printed(end[g * 3 + c], row[7 + c], "axis end " + where);
+      expect_printed(ca[(k * nm * ns + g) * 3 + c], row[12 + c], "ca " + where);
+      expect_printed(ma[(k * nm * ns + g) * 3 + c], row[15 + c], "added mass per length " + where);
+      expect_printed(mb[(k * nm * ns + g) * 3 + c], row[18 + c], "damping per length " + where);
+      const std::size_t ah = ((k * nh + h) * nm * ns + g) * 3 + c;
+      expect_printed(cm[ah], row[21 + 2 * c], "Re Cm " + where);
+      expect_printed(-cm[cm_im + ah], row[22 + 2 * c], "Im Cm " + where);
+      expect_printed(fl[ah], row[27 + 2 * c], "Re force per length " + where);
+      expect_printed(-fl[cm_im + ah], row[28 + 2 * c], "Im force per length " + where);
+    }
+    expect_printed(length[g], row[10], "length " + where);
+    expect_printed(volume[g], row[11], "volume " + where);
+    ++count;
+  }
+  EXPECT_EQ(count, 2u * 2 * (3 + 1)) << "the column's 3 segments and the brace, 2 frequencies, 2 headings";
+  EXPECT_TRUE(std::isnan(ca[1 * ns * 3 + 1 * 3])) << "the brace has one segment: segment 1 is NaN";
+  // moment_corrections.csv: added_mass/damping rows (index = mode j), excitation rows (index = heading).
+  const std::vector<double> mca = nc.doubles("moment_correction_added_mass");
+  const std::vector<double> mcb = nc.doubles("moment_correction_radiation_damping");
+  const std::vector<double> mcx = nc.doubles("moment_correction_excitation");
+  const std::vector<double> point = nc.doubles("moment_correction_point");
+  count = 0;
+  for (const auto& row : read_csv(out / "moment_corrections.csv")) {
+    ASSERT_EQ(row.size(), 14u);
+    const std::size_t k = omega_index(row[0]), g = member_index(row[1]) * ns + std::stoul(row[2]);
+    const std::string where = row[0] + " member " + row[1] + " segment " + row[2] + " " + row[6] + " " + row[7];
+    for (std::size_t c = 0; c < 3; ++c) {
+      expect_printed(point[g * 3 + c], row[3 + c], "point " + where);
+      if (row[6] == "excitation") {
+        const std::size_t ah = ((k * nh + heading_index(row[7])) * nm * ns + g) * 3 + c;
+        expect_printed(mcx[ah], row[8 + 2 * c], "Re " + where);
+        expect_printed(-mcx[cm_im + ah], row[9 + 2 * c], "Im " + where);
+      } else {
+        const std::size_t at = ((k * nm * ns + g) * 6 + std::stoul(row[7]) - 1) * 3 + c;
+        expect_printed((row[6] == "added_mass" ? mca : mcb)[at], row[8 + 2 * c], where);
+      }
+    }
+    ++count;
+  }
+  EXPECT_EQ(count, 2u * 4 * (6 + 6 + 2)) << "2 frequencies x 4 groups x (6 + 6 modes, 2 headings)";
+
+  // The panelled members' shares sum to the body totals in the same file (the same panel sums,
+  // split by owner: round-off only), and the segments to their member.
+  const std::vector<double> a = nc.doubles("added_mass"), b = nc.doubles("radiation_damping");
+  const std::vector<double> x = nc.doubles("excitation_force"), a_s = nc.doubles("segment_added_mass");
+  const std::size_t body_im = 2 * nh * 6;
+  for (std::size_t k = 0; k < 2; ++k) {
+    double a_scale = 0, b_scale = 0;
+    for (std::size_t e = 0; e < 36; ++e) {
+      a_scale = std::max(a_scale, std::abs(a[k * 36 + e]));
+      b_scale = std::max(b_scale, std::abs(b[k * 36 + e]));
+    }
+    for (std::size_t e = 0; e < 36; ++e) {
+      EXPECT_NEAR(a_m[(k * nm + 0) * 36 + e], a[k * 36 + e], 1e-10 * a_scale) << "column share = body A, entry " << e;
+      EXPECT_NEAR(b_m[(k * nm + 0) * 36 + e], b[k * 36 + e], 1e-10 * b_scale) << "entry " << e;
+      double segments = 0;
+      for (std::size_t s = 0; s < ns; ++s) segments += a_s[((k * nm + 0) * ns + s) * 36 + e];
+      EXPECT_NEAR(segments, a_m[(k * nm + 0) * 36 + e], 1e-10 * a_scale) << "segments sum to the member, entry " << e;
+    }
+    for (std::size_t h = 0; h < nh; ++h) {
+      double x_scale = 0;
+      for (std::size_t i = 0; i < 6; ++i) x_scale = std::max(x_scale, std::hypot(x[(k * nh + h) * 6 + i], x[body_im + (k * nh + h) * 6 + i]));
+      for (std::size_t part = 0; part < 2; ++part) {
+        for (std::size_t i = 0; i < 6; ++i) {
+          EXPECT_NEAR(x_m[part * x_im + ((k * nh + h) * nm + 0) * 6 + i], x[part * body_im + (k * nh + h) * 6 + i],
+                      1e-10 * x_scale)
+              << "column share = body X, k " << k << " h " << h << " i " << i << (part ? " im" : " re");
+        }
+      }
+    }
+  }
+  // Brace (Morison only, not in the BEM totals): ρ Ca π r² L in surge over its 8 m wetted length.
+  const double brace_a11 = 1025 * 1.0 * std::numbers::pi * 0.25 * 0.25 * 8.0;
+  EXPECT_NEAR(a_m[(0 * nm + 1) * 36], brace_a11, 1e-9 * brace_a11);
+
+  // Mean drift, the body held fixed (no mass in the model): NAME.8/.9 to their 7 printed digits.
+  const std::vector<double> far = nc.doubles("drift_force_far_field"), near = nc.doubles("drift_force_near_field");
+  const WamitScales scales{1025.0, 9.80665, 1.0, 30.0};
+  for (const auto& [name, values] : {std::pair{"column_and_brace.8", &far}, std::pair{"column_and_brace.9", &near}}) {
+    const WamitMeanDrift wamit = read_wamit_mean_drift(out / name, scales);
+    ASSERT_EQ(wamit.omega.size(), 2u) << name;
+    for (std::size_t k = 0; k < 2; ++k) {
+      for (std::size_t h = 0; h < nh; ++h) {
+        const double floor = 1e-6 * wamit.drift[k][h].cwiseAbs().maxCoeff();
+        for (std::size_t i = 0; i < 6; ++i) {
+          const double value = (*values)[(k * nh + h) * 6 + i];
+          const std::string where = std::string(name) + " k " + std::to_string(k) + " h " + std::to_string(h) +
+                                    " i " + std::to_string(i + 1);
+          if (values == &far && i >= 2 && i <= 4) {
+            EXPECT_TRUE(std::isnan(value)) << where;
+            continue;
+          }
+          EXPECT_NEAR(value, wamit.drift[k][h](static_cast<Eigen::Index>(i)), 5.1e-7 * std::abs(value) + floor) << where;
+          EXPECT_TRUE(std::isnan((*values)[2 * nh * 6 + (k * nh + h) * 6 + i])) << "not floating: free is NaN; " << where;
+        }
+      }
+    }
+  }
+
+  // The same file through xarray, as a Capytaine user reads it.
+  const std::optional<std::string> python = python_with_xarray();
+  if (!python) {
+    std::filesystem::remove_all(dir);
+    GTEST_SKIP() << "no python3 with xarray and netCDF4; the C API checks above ran";
+  }
+  std::ofstream(dir / "members.py") << member_xarray_script;
+  const auto [py_status, py_output] =
+      run("'" + *python + "' '" + (dir / "members.py").string() + "' '" + file.string() + "' 2>&1");
+  ASSERT_EQ(py_status, 0) << py_output;
+  std::map<std::string, std::string> printed = printed_values(py_output);
+  const auto number = [&](const std::string& key) {
+    EXPECT_TRUE(printed.count(key)) << "no '" << key << "' in:\n" << py_output;
+    return printed.count(key) ? std::strtod(printed[key].c_str(), nullptr) : std::nan("");
+  };
+  EXPECT_LE(number("sum_A"), 1e-10) << "panelled members sum to added_mass";
+  EXPECT_LE(number("sum_X"), 1e-10) << "panelled members sum to excitation_force";
+  EXPECT_LE(number("segments_A"), 1e-10) << "segments sum to their member (NaN padding skipped)";
+  // repr(float) reads back as the same double: exactly the C API's values.
+  EXPECT_EQ(number("A11"), a_m[0]);
+  EXPECT_EQ(number("ca2"), ca[(1 * nm * ns + 2) * 3 + 1]);
+  EXPECT_EQ(number("cm2_re"), cm[1]);
+  EXPECT_EQ(number("cm2_im"), cm[cm_im + 1]);
+  EXPECT_EQ(number("brace_segment1_nan"), 1.0);
+  EXPECT_EQ(number("drift"), near[0]);
+  EXPECT_EQ(number("free_nan"), 1.0);
+  EXPECT_EQ(printed["brace"], "brace");
+  EXPECT_EQ(printed["coords"], "member,member_name,member_kind,segment,member_axis,motion_condition");
   fs::remove_all(dir);
 }
 
