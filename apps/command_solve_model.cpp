@@ -75,9 +75,10 @@ int solve_model(const SolveOptions& flags) {
       const std::filesystem::path netcdf = std::filesystem::path(options.out) / (meshed.mesh.name + ".nc");
       io::write_netcdf(netcdf, database, {}, &members);
       if (members.frequencies.size() < database.frequencies.size()) {
-        say("note: " + std::to_string(database.frequencies.size() - members.frequencies.size()) +
-            " frequencies were solved by the earlier run (--resume): their member coefficients are in the CSVs "
-            "only, not in " + netcdf.filename().string());
+        const std::size_t earlier = database.frequencies.size() - members.frequencies.size();
+        say("note: --resume: the member coefficients of the " + std::to_string(earlier) +
+            (earlier == 1 ? " frequency" : " frequencies") + " solved by the earlier run are in the CSVs only, not in " +
+            netcdf.filename().string());
       }
       say("wrote the member coefficients into " + netcdf.string());
     }
