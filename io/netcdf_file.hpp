@@ -106,8 +106,8 @@ struct DatasetFrame {
   std::vector<const bem::FrequencyResult*> rows;
   std::size_t headings{0};
   int omega{-1}, wave_direction{-1}, radiating_dof{-1}, influenced_dof{-1}, complex{-1}, space_coordinate{-1};
-  bool conjugate{true};           ///< Capytaine's e^{-iωt}: complex values are conjugated
-  std::string frequency_coords;   ///< the CF `coordinates` attribute of ω-dependent variables
+  bool conjugate{true};          ///< Capytaine's e^{-iωt}: complex values are conjugated
+  std::string frequency_coords;  ///< the CF `coordinates` attribute of ω-dependent variables
 };
 
 /// Complex values split on a leading `complex` dimension of length 2 (re, im), as Capytaine's

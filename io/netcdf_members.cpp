@@ -109,7 +109,8 @@ void write_member_variables(NcFile& nc, const DatasetFrame& frame, const NetCdfM
   v = nc.strings("member_name", {d_member}, names);
   nc.attribute(v, "long_name", "Member name");
   v = nc.strings("member_kind", {d_member}, kinds);
-  nc.attribute(v, "long_name", "panels: share of the BEM body totals; morison: Morison-only member (not in the BEM totals)");
+  nc.attribute(v, "long_name",
+               "panels: share of the BEM body totals; morison: Morison-only member (not in the BEM totals)");
   std::vector<int> segments(ns);
   for (std::size_t s = 0; s < ns; ++s) segments[s] = static_cast<int>(s);
   v = nc.ints("segment", {d_segment}, segments);
@@ -246,14 +247,15 @@ void write_member_variables(NcFile& nc, const DatasetFrame& frame, const NetCdfM
             "acceleration of radiating_dof [kg m, kg m^2]",
             omega_coords);
   described(nc.doubles("moment_correction_radiation_damping", {d_omega, d_member, d_segment, d_rad, d_space}, mb),
-            "Moment correction of the radiation damping", "as moment_correction_added_mass, per unit velocity [kg m/s, kg m^2/s]",
-            omega_coords);
+            "Moment correction of the radiation damping",
+            "as moment_correction_added_mass, per unit velocity [kg m/s, kg m^2/s]", omega_coords);
   if (nh > 0) {
     described(nc.doubles("member_excitation_force", {d_complex, d_omega, d_dir, d_member, d_inf}, x_m.values()),
-              "Member excitation force", "member's share of excitation_force (members_X.csv) per unit wave amplitude [N/m, N m/m]",
-              omega_coords);
-    described(nc.doubles("segment_excitation_force", {d_complex, d_omega, d_dir, d_member, d_segment, d_inf}, x_s.values()),
-              "Segment excitation force", "member segment's share of excitation_force [N/m, N m/m]", omega_coords);
+              "Member excitation force",
+              "member's share of excitation_force (members_X.csv) per unit wave amplitude [N/m, N m/m]", omega_coords);
+    described(
+        nc.doubles("segment_excitation_force", {d_complex, d_omega, d_dir, d_member, d_segment, d_inf}, x_s.values()),
+        "Segment excitation force", "member segment's share of excitation_force [N/m, N m/m]", omega_coords);
     const std::vector<int> per_heading{d_complex, d_omega, d_dir, d_member, d_segment, d_axis};
     described(nc.doubles("morison_cm", per_heading, cm.values()), "Morison inertia coefficient Cm",
               "segment's wave force along e_k over rho V times the undisturbed acceleration along e_k at its axis; "
@@ -272,7 +274,8 @@ void write_member_variables(NcFile& nc, const DatasetFrame& frame, const NetCdfM
             member_coords.substr(1));
   described(nc.doubles("segment_axis_end", {d_member, d_segment, d_space}, end), "Segment axis end",
             "end of the segment's stretch of wetted member axis (xb, yb, zb) [m]", member_coords.substr(1));
-  described(nc.doubles("segment_length", {d_member, d_segment}, length), "Segment length", "[m]", member_coords.substr(1));
+  described(nc.doubles("segment_length", {d_member, d_segment}, length), "Segment length", "[m]",
+            member_coords.substr(1));
   described(nc.doubles("segment_displaced_volume", {d_member, d_segment}, volume), "Segment displaced volume",
             "integral of the section area along the segment [m^3]", member_coords.substr(1));
   described(nc.doubles("moment_correction_point", {d_member, d_segment, d_space}, point), "Moment correction point",
