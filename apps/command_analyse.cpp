@@ -20,6 +20,7 @@
 #include "mesher/spaceframe_mesher.hpp"
 #include "motion/analysis.hpp"
 #include "motion/sea_state_analysis.hpp"
+#include "motion/surface_elevation.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -118,7 +119,69 @@ struct AnalysisRun {
   io::StatisticsSections sections;                     ///< sea states, wind, current, statistics points
   std::vector<motion::SeaStateStatistics> statistics;  ///< one per sea state
   std::vector<motion::MispositioningRow> mispositioning;
+  motion::SurfaceElevations crest;                     ///< the BEM's elevation at the deck points (air gap)
   double read_seconds{0}, mesh_seconds{0}, bem_seconds{0}, motion_seconds{0}, write_seconds{0}, statistics_seconds{0};
+};
+
+/// The BEM's free-surface elevation at the air-gap points' (x, y, 0), collected as each frequency is
+/// solved (motion/surface_elevation.hpp): the crest with diffraction and radiation. A point the
+/// solver refuses (above the hull's waterplane, or within half a panel of it) is found by trying
+/// each point alone at the first frequency; it keeps the incident wave.
+class CrestFieldPoints final {
+ public:
+  CrestFieldPoints(const std::vector<motion::ResponsePoint>& decks, std::vector<double> heading_deg, const bem::Environment& env)
+      : heading_deg_(std::move(heading_deg)), environment_(env) {
+    for (const motion::ResponsePoint& d : decks) points_.emplace_back(d.point.x(), d.point.y(), 0.0);
+  }
+
+  void operator()(const bem::FrequencyResult& result, const bem::BemSolver& solver) {
+    if (points_.empty()) return;
+    if (available_.empty()) {
+      for (const Vec3& p : points_) {
+        try {
+          (void)solver.field_points(result, heading_deg_, {p});
+          available_.push_back(true);
+        } catch (const InputError&) {
+          available_.push_back(false);
+        }
+      }
+      for (std::size_t p = 0; p < points_.size(); ++p) {
+        if (available_[p]) accepted_.push_back(p);
+      }
+    }
+    const auto np = static_cast<Eigen::Index>(points_.size()), nh = static_cast<Eigen::Index>(heading_deg_.size());
+    motion::SurfaceElevationFrequency f;
+    f.omega = result.omega;
+    f.diffraction = Eigen::MatrixXcd::Ones(np, nh);  // rows of refused points: the incident wave
+    f.incident = Eigen::MatrixXcd::Ones(np, nh);
+    f.radiation = Eigen::MatrixXcd::Zero(np, 6);
+    if (!accepted_.empty()) {
+      std::vector<Vec3> points;
+      for (std::size_t p : accepted_) points.push_back(points_[p]);
+      const motion::SurfaceElevationFrequency some =
+          motion::surface_elevation_frequency(solver.field_points(result, heading_deg_, points), result.omega, environment_.g);
+      for (std::size_t q = 0; q < accepted_.size(); ++q) {
+        const auto row = static_cast<Eigen::Index>(accepted_[q]), from = static_cast<Eigen::Index>(q);
+        f.diffraction.row(row) = some.diffraction.row(from);
+        f.incident.row(row) = some.incident.row(from);
+        f.radiation.row(row) = some.radiation.row(from);
+      }
+    }
+    frequencies_.push_back(std::move(f));
+  }
+
+  [[nodiscard]] motion::SurfaceElevations elevations() const {
+    if (frequencies_.empty()) return {};
+    return motion::SurfaceElevations(points_, available_, heading_deg_, frequencies_, environment_);
+  }
+
+ private:
+  std::vector<Vec3> points_;
+  std::vector<bool> available_;
+  std::vector<std::size_t> accepted_;
+  std::vector<double> heading_deg_;
+  bem::Environment environment_;
+  std::vector<motion::SurfaceElevationFrequency> frequencies_;
 };
 
 /// The sea-state statistics of the run (motion/sea_state_analysis.hpp) into `dir`: statistics.csv,
@@ -131,7 +194,7 @@ void run_statistics(AnalysisRun& run, const motion::AnalysisOptions& options, co
   }
   if (input.sea_states.empty()) return;
   for (const motion::SeaState& sea : input.sea_states) {
-    run.statistics.push_back(motion::sea_state_statistics(run.motion_model, run.hydro, options, run.result, sea, input));
+    run.statistics.push_back(motion::sea_state_statistics(run.motion_model, run.hydro, options, run.result, sea, input, &run.crest));
     const motion::SeaStateStatistics& s = run.statistics.back();
     std::string line = "sea state " + sea.name + " (Hs " + general(sea.hs) + " m, Tp " + general(sea.tp) + " s): surge max " +
                        general(s.rows[0].maximum) + " m";
@@ -271,11 +334,17 @@ int analyse_model(AnalysisRun& run, const std::string& model_path, const std::st
   stage = std::chrono::steady_clock::now();
   // The hybrid step rides along the solve: each frequency lumped per member as it is solved.
   HybridRecorder recorder(run.meshed, env, ref, solve.heading_deg, out, false);
+  // The air-gap points' elevation rides along too, when there are sea states to use it.
+  CrestFieldPoints crest(run.sections.statistics.sea_states.empty() ? std::vector<motion::ResponsePoint>{}
+                                                                    : run.sections.statistics.deck_points,
+                         solve.heading_deg, env);
   if (const int status = solve_mesh(solve, run.meshed.mesh, env, 1.0, run.meshed.mesh.name, &run.hydro,
-                                    [&](const bem::FrequencyResult& result) { recorder(result); });
+                                    [&](const bem::FrequencyResult& result) { recorder(result); },
+                                    [&](const bem::FrequencyResult& result, const bem::BemSolver& solver) { crest(result, solver); });
       status != 0) {
     return status;
   }
+  run.crest = crest.elevations();
   // The motion solver takes the body assembled from the member terms (panelled shares, the
   // Morison-only members' inertia, the model's load factors by category); the Morison elements
   // then carry drag only, their inertia being in the assembly.

@@ -5,6 +5,7 @@
 
 #include "apps/cli_options.hpp"
 #include "bem/results.hpp"
+#include "bem/solver.hpp"
 #include "mesher/panel_mesh.hpp"
 
 #include <functional>
@@ -16,6 +17,9 @@ namespace tethys::cli {
 /// potentials (the hybrid step lumps them per member); may throw InputError or std::exception,
 /// which end the run like the solver's own errors.
 using FrequencyHook = std::function<void(const bem::FrequencyResult&)>;
+/// Called after the FrequencyHook with the solver that solved `result` (the caller's own field
+/// points: BemSolver::field_points needs the solver's mesh and the result's panel potentials).
+using SolverHook = std::function<void(const bem::FrequencyResult&, const bem::BemSolver&)>;
 
 /// Returns the exit status (0, 2 bad input, 1 failure, 3 the TETHYS_STOP_AFTER test hook); bad
 /// input and failures are said in one line on standard error. On success, and when
@@ -23,6 +27,6 @@ using FrequencyHook = std::function<void(const bem::FrequencyResult&)>;
 /// options.mesh is only recorded (NAME.run.json); options.lid turns irregular-frequency removal on.
 int solve_mesh(const SolveOptions& options, const PanelMesh& mesh, const bem::Environment& environment, double ulen,
                const std::string& name, bem::HydroDatabase* result_database = nullptr,
-               const FrequencyHook& on_frequency = {});
+               const FrequencyHook& on_frequency = {}, const SolverHook& with_solver = {});
 
 }  // namespace tethys::cli

@@ -220,7 +220,8 @@ int solve(const cli::SolveOptions& options) {
 namespace tethys::cli {
 
 int solve_mesh(const SolveOptions& options, const PanelMesh& mesh, const bem::Environment& environment, double ulen,
-               const std::string& name, bem::HydroDatabase* result_database, const FrequencyHook& on_frequency) {
+               const std::string& name, bem::HydroDatabase* result_database, const FrequencyHook& on_frequency,
+               const SolverHook& with_solver) {
   const std::size_t n = mesh.size();
   const bem::SymmetryPlanes planes = symmetry_planes(options.symmetry, mesh);
   Progress* progress = nullptr;
@@ -309,6 +310,7 @@ int solve_mesh(const SolveOptions& options, const PanelMesh& mesh, const bem::En
       health.write(report);
       checkpoint.write(result);
       if (on_frequency) on_frequency(result);
+      if (with_solver) with_solver(result, solver);
       if (vtp_index && k == *vtp_index) {
         io::write_pressure_vtp(mesh, result, options.heading_deg, environment.rho, (out / (name + "_pressure.vtp")).string());
       }

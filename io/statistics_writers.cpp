@@ -136,7 +136,8 @@ void write_statistics_json(const std::filesystem::path& file, const std::vector<
           << ", \"static_set_down\": " << json_number(a.static_set_down) << ", \"dynamic_set_down\": " << json_number(a.dynamic_set_down)
           << ", \"relative_motion_sigma\": " << json_number(a.relative_sigma)
           << ", \"relative_motion_extreme\": " << json_number(a.relative_extreme)
-          << ", \"minimum_air_gap\": " << json_number(a.minimum_air_gap) << ", \"impact\": " << (a.impact ? "true" : "false") << "}";
+          << ", \"minimum_air_gap\": " << json_number(a.minimum_air_gap) << ", \"impact\": " << (a.impact ? "true" : "false")
+          << ", \"crest\": " << json_string(a.field_point ? "field point" : "incident wave") << "}";
     }
     out << (s.air_gaps.empty() ? "" : "\n      ") << "],\n      \"tethers\": [";
     for (std::size_t k = 0; k < s.tethers.size(); ++k) {

@@ -58,7 +58,7 @@ struct ResponseDefinition {
 
 SeaStateStatistics sea_state_statistics(const MotionModel& model, const bem::HydroDatabase& hydro,
                                         const AnalysisOptions& options, const AnalysisResult& base, const SeaState& sea,
-                                        const StatisticsInput& input) {
+                                        const StatisticsInput& input, const SurfaceElevations* surface) {
   try {
     SeaStateStatistics out;
     out.sea = sea;
@@ -122,8 +122,31 @@ SeaStateStatistics sea_state_statistics(const MotionModel& model, const bem::Hyd
     for (ResponsePoint& p : points) p.point = st.pose.position(p.point, ref);
     for (ResponsePoint& p : decks) p.point = st.pose.position(p.point, ref);
     ResponseTable table = transfer_functions(raos, system.origin, points, {}, model.tethers, st.tethers, st.pose, ref, env);
-    // Relative vertical motion with the asymmetry factor on the crest: α η_I − w_z.
-    out.crest_source = "incident wave (undisturbed; the BEM's field-point elevations are not in this run)";
+    // Relative vertical motion with the asymmetry factor on the crest: α η − w_z, η the BEM's total
+    // elevation at the deck point's (x, y) where the run has it (field points of the body at its
+    // mean position: the wave field moves with the body), else the incident wave at the offset point.
+    const bool field = surface != nullptr && !surface->empty();
+    if (field && surface->size() != decks.size()) {
+      throw InputError("the field-point elevations hold " + std::to_string(surface->size()) + " points for " +
+                       std::to_string(decks.size()) + " deck points");
+    }
+    std::vector<bool> from_field(decks.size(), false);
+    std::string incident_only;
+    for (std::size_t n = 0; n < decks.size(); ++n) {
+      from_field[n] = field && surface->available(n);
+      if (field && !from_field[n]) incident_only += (incident_only.empty() ? "" : ", ") + decks[n].name;
+    }
+    if (!field) {
+      out.crest_source = "incident wave only (no BEM field points in this run, e.g. a database read from files)";
+    } else {
+      out.crest_source = "incident + diffracted + radiated (field points)";
+      if (!incident_only.empty()) {
+        out.crest_source += "; incident wave only at " + incident_only;
+        out.notes.push_back("deck point(s) " + incident_only +
+                            " lie above the hull's waterplane or within half a panel of it: no BEM field point there, "
+                            "the crest is the incident wave");
+      }
+    }
     const std::size_t deck_column = table.response.size();
     for (const ResponsePoint& p : decks) {
       table.response.push_back(p.name + ":relative_motion");
@@ -132,9 +155,12 @@ SeaStateStatistics sea_state_statistics(const MotionModel& model, const bem::Hyd
     for (std::size_t h = 0; h < raos.headings.size(); ++h) {
       for (std::size_t k = 0; k < raos.omega.size(); ++k) {
         const Vec6c& xi = raos.headings[h].rao[k];
-        for (const ResponsePoint& p : decks) {
+        for (std::size_t n = 0; n < decks.size(); ++n) {
+          const ResponsePoint& p = decks[n];
+          const double beta = raos.headings[h].heading_deg;
           const std::complex<double> eta =
-              relative_vertical_motion(Vec6c::Zero(), p.point, system.origin, raos.omega[k], raos.headings[h].heading_deg, env);
+              from_field[n] ? surface->elevation(n, raos.omega[k], beta, xi)
+                            : relative_vertical_motion(Vec6c::Zero(), p.point, system.origin, raos.omega[k], beta, env);
           const std::complex<double> wz = point_motion(xi, p.point - system.origin)(2);
           table.value[h][k].push_back(input.asymmetry_factor * eta - wz);
         }
@@ -267,6 +293,7 @@ SeaStateStatistics sea_state_statistics(const MotionModel& model, const bem::Hyd
                                               row.low_frequency.sigma);
         a.minimum_air_gap = a.clearance - a.static_set_down - a.dynamic_set_down - a.relative_extreme;
         a.impact = a.minimum_air_gap < 0;
+        a.field_point = from_field[n];
         out.air_gaps.push_back(a);
         out.rows[first_deck + n].minimum = a.minimum_air_gap;
         out.rows[first_deck + n].maximum = std::numeric_limits<double>::quiet_NaN();

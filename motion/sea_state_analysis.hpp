@@ -11,6 +11,7 @@
 #include "motion/sea_state.hpp"
 #include "motion/slow_drift.hpp"
 #include "motion/statistics.hpp"
+#include "motion/surface_elevation.hpp"
 #include "motion/wind.hpp"
 
 #include <string>
@@ -60,6 +61,7 @@ struct AirGapRow {
   double relative_extreme{0};   ///< combined WF + LF extreme of the relative motion [m]
   double minimum_air_gap{0};    ///< clearance − static − dynamic set-down − relative extreme [m]
   bool impact{false};           ///< minimum_air_gap < 0
+  bool field_point{false};      ///< the crest is the BEM's total elevation there (else the incident wave)
 };
 
 struct TetherRow {
@@ -73,7 +75,7 @@ struct SeaStateStatistics {
   double energy_fraction{0};     ///< ∫ S over the statistics grid / (Hs²/16): what the BEM range captures
   std::vector<double> omega;     ///< the wave-frequency grid [rad/s]
   std::string drift_source;      ///< DriftCoefficients::source()
-  std::string crest_source;      ///< where the crest elevation comes from (incident wave)
+  std::string crest_source;      ///< where the crest elevation comes from (field points or the incident wave)
   bool low_frequency_computed{false};
   std::vector<std::string> notes;
   Vec6 mean_drift{Vec6::Zero()}, mean_wind{Vec6::Zero()}, current_load{Vec6::Zero()};  ///< unfactored [N, N m]
@@ -88,11 +90,15 @@ struct SeaStateStatistics {
 /// Statistics of one sea state. `options` and `base` are what analyse() used and gave (its static
 /// loads, statics options, RAO options, natural periods); the sea state's mean drift is added to
 /// options.loads, and its wind (input.wind with the sea state's speed and direction) replaces
-/// options.loads.wind. Throws InputError naming the sea state
-/// for a heading outside the solved ones or bad input.
+/// options.loads.wind. `surface`, when given and not empty, holds the BEM's elevation at
+/// input.deck_points' (x, y, 0), in their order: the crest in the air gap is then the total
+/// elevation η_I + η_S + Σ η_j ξ_j (diffraction and the radiation of this sea state's motions);
+/// without it, or at a point it does not have, the incident wave alone. Throws InputError naming
+/// the sea state for a heading outside the solved ones or bad input.
 [[nodiscard]] SeaStateStatistics sea_state_statistics(const MotionModel& model, const bem::HydroDatabase& hydro,
                                                       const AnalysisOptions& options, const AnalysisResult& base,
-                                                      const SeaState& sea, const StatisticsInput& input);
+                                                      const SeaState& sea, const StatisticsInput& input,
+                                                      const SurfaceElevations* surface = nullptr);
 
 /// One tether of one mispositioning case.
 struct MispositioningRow {

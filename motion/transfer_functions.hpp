@@ -1,6 +1,7 @@
 // Transfer functions derived from the RAOs: motion, velocity and acceleration of a body point;
-// relative vertical motion (air gap) at a deck point against the undisturbed incident wave (no
-// diffraction/radiation of the free surface yet); axial tension of each tether.
+// relative vertical motion (air gap) at a deck point against the undisturbed incident wave (the
+// sea-state statistics use the BEM's field-point crest instead where they have it,
+// surface_elevation.hpp); axial tension of each tether.
 // docs/motion_theory.md §11.
 #pragma once
 

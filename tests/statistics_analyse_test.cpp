@@ -69,7 +69,7 @@ std::string tiny_model(const std::string& scatter_file) {
          "statistics:\n"
          "  asymmetry_factor: 1.1\n"
          "  points: [{name: deck_centre, point: [0, 0, 1.5]}]\n"
-         "  deck_points: [{name: D1, point: [1.0, 0, 0.5]}]\n"
+         "  deck_points: [{name: D1, point: [1.0, 0, 0.5]}, {name: D2, point: [1.8, 0.6, 0.5]}]\n"
          "  mispositioning:\n"
          "    - {name: T1_off_1m, tethers: [T1], offset: [1.0, 0, 0]}\n";
 }
@@ -104,7 +104,7 @@ TEST(StatisticsRun, TinyTlpSeaStatesEndToEnd) {
       "sea_state,response,sigma,tz_s,mpm,unit,mean,sigma_slow_drift,sigma_wind_gust,sigma_low_frequency,"
       "tz_low_frequency_s,mpm_low_frequency,max,min,hs_m,tp_s,probability";
   EXPECT_EQ(file_bytes(out / "statistics.csv").substr(0, header.size()), header);
-  // 2 given + 3 non-empty scatter cells; per sea state 6 DOF + 6 point rows + 4 tethers + 1 air gap.
+  // 2 given + 3 non-empty scatter cells; per sea state 6 DOF + 6 point rows + 4 tethers + 2 air gaps.
   std::map<std::string, int> per_state;
   std::map<std::string, std::map<std::string, std::vector<std::string>>> cell;
   for (std::size_t r = 1; r < rows.size(); ++r) {
@@ -113,7 +113,7 @@ TEST(StatisticsRun, TinyTlpSeaStatesEndToEnd) {
     cell[rows[r][0]][rows[r][1]] = rows[r];
   }
   EXPECT_EQ(per_state.size(), 5u);
-  for (const auto& [name, count] : per_state) EXPECT_EQ(count, 17) << name;
+  for (const auto& [name, count] : per_state) EXPECT_EQ(count, 18) << name;
   EXPECT_TRUE(per_state.count("hs0.2_tp3") && per_state.count("hs0.4_tp5")) << run.error;
   for (const auto& [name, responses] : cell) {
     const auto& surge = responses.at("surge");
@@ -128,9 +128,11 @@ TEST(StatisticsRun, TinyTlpSeaStatesEndToEnd) {
       EXPECT_GT(std::stod(row[12]), std::stod(row[6])) << name << " " << t;  // max > static > min
       EXPECT_LT(std::stod(row[13]), std::stod(row[6])) << name << " " << t;
     }
-    const auto& gap = responses.at("D1:air_gap");
-    EXPECT_TRUE(gap[12].empty()) << "an air gap has no maximum";
-    EXPECT_LT(std::stod(gap[13]), 0.5) << name << ": the minimum air gap is below the still-water clearance";
+    for (const char* d : {"D1:air_gap", "D2:air_gap"}) {
+      const auto& gap = responses.at(d);
+      EXPECT_TRUE(gap[12].empty()) << "an air gap has no maximum";
+      EXPECT_LT(std::stod(gap[13]), 0.5) << name << ": the minimum air gap is below the still-water clearance";
+    }
   }
   // A spread sea (5 headings over ±90°) moves the platform in sway; a long-crested sea from 0° does not.
   EXPECT_GT(std::stod(cell["spread"]["sway"][2]), 1e3 * std::stod(cell["operating"]["sway"][2]) + 1e-12);
@@ -140,6 +142,15 @@ TEST(StatisticsRun, TinyTlpSeaStatesEndToEnd) {
                           "\"low_frequency_damping\"", "\"crest_source\""}) {
     EXPECT_NE(json.find(key), std::string::npos) << key;
   }
+  // D2 (0.9 m off the column's wall) has its crest from the BEM's field point; D1, on the wall, is
+  // refused by the field-point solve (within half a panel of the hull) and keeps the incident wave.
+  EXPECT_NE(json.find("\"crest_source\": \"incident + diffracted + radiated (field points); incident wave only at D1\""),
+            std::string::npos) << json.substr(0, 2000);
+  EXPECT_NE(json.find("\"deck_point\": \"D2\""), std::string::npos);
+  EXPECT_NE(json.find("\"crest\": \"field point\""), std::string::npos);
+  EXPECT_NE(json.find("\"crest\": \"incident wave\""), std::string::npos);
+  EXPECT_NE(run.error.find("deck point(s) D1 lie above the hull's waterplane or within half a panel of it"), std::string::npos)
+      << run.error;
   const auto mis = csv_rows(out / "tether_mispositioning.csv");
   ASSERT_EQ(mis.size(), 5u);  // header + 4 tethers
   EXPECT_EQ(mis[0][0], "case");
