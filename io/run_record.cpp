@@ -5,6 +5,7 @@
 #include "mesher/errors.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -220,6 +221,14 @@ Blocks line_blocks(const LinedFile& f, const std::vector<double>& omega, Prefix 
   return b;
 }
 
+/// The mean drift sets of a result in the checkpoint's order (mask bit `set`): momentum fixed,
+/// momentum floating, pressure fixed, pressure floating.
+template <typename Result>
+auto& drift_set(Result& r, int set) {
+  auto& method = set < 2 ? r.drift_momentum : r.drift_pressure;
+  return set % 2 == 0 ? method.fixed : method.floating;
+}
+
 /// Reads one line of NAME.results.txt; nullopt if malformed or not for `headings` headings.
 std::optional<bem::FrequencyResult> parse_result_line(const std::string& line, std::size_t headings) {
   std::vector<double> v;
@@ -235,8 +244,19 @@ std::optional<bem::FrequencyResult> parse_result_line(const std::string& line, s
     else if (*p != '\0') return std::nullopt;
   }
   const std::size_t per_heading = 3 * 12;
-  if (v.size() < 75 || v[74] != static_cast<double>(headings) || v.size() != 75 + headings * per_heading) {
+  if (v.size() < 75 || v[74] != static_cast<double>(headings) || v.size() < 75 + headings * per_heading) {
     return std::nullopt;
+  }
+  // Then the mean drift (ResultCheckpoint::write): a mask of the sets present and their values;
+  // a line without it (written before drift was checkpointed) has no drift.
+  const std::size_t drift_at = 75 + headings * per_heading;
+  int drift_mask = 0;
+  if (v.size() > drift_at) {
+    const double mask = v[drift_at];
+    if (!(mask >= 0 && mask <= 15 && mask == std::floor(mask))) return std::nullopt;
+    drift_mask = static_cast<int>(mask);
+    const std::size_t sets = static_cast<std::size_t>(std::popcount(static_cast<unsigned>(drift_mask)));
+    if (v.size() != drift_at + 1 + sets * headings * 6) return std::nullopt;
   }
   bem::FrequencyResult r;
   r.omega = v[0];
@@ -257,6 +277,16 @@ std::optional<bem::FrequencyResult> parse_result_line(const std::string& line, s
     r.excitation_diffraction.push_back(complex6());
     r.excitation_haskind.push_back(complex6());
     r.froude_krylov.push_back(complex6());
+  }
+  at = drift_at + 1;
+  for (int set = 0; set < 4; ++set) {
+    if (!(drift_mask & (1 << set))) continue;
+    std::vector<bem::Vec6>& drift = drift_set(r, set);
+    for (std::size_t h = 0; h < headings; ++h) {
+      bem::Vec6 f;
+      for (int i = 0; i < 6; ++i) f(i) = v[at++];
+      drift.push_back(f);
+    }
   }
   return r;
 }
@@ -406,7 +436,8 @@ ResultCheckpoint::ResultCheckpoint(const fs::path& directory, const std::string&
   if (fresh) {
     std::fputs("# Tethys results, one line per frequency, for tethys solve --resume (io/run_record.hpp): omega "
                "wavenumber A[36] B[36] headings, then per heading X_diffraction X_Haskind X_Froude-Krylov "
-               "(6 x re im each); SI\n",
+               "(6 x re im each); then the mean drift: mask (1 momentum fixed, 2 momentum floating, 4 pressure "
+               "fixed, 8 pressure floating) and 6 components per heading of each set present; SI\n",
                file_);
     if (std::fflush(file_) != 0) throw InputError("writing " + path_.string() + " failed" + reason(errno));
   }
@@ -431,6 +462,18 @@ void ResultCheckpoint::write(const bem::FrequencyResult& r) {
         const std::complex<double> value = h < x->size() ? (*x)[h](i) : std::complex<double>(NAN, NAN);
         line += " " + exact(value.real()) + " " + exact(value.imag());
       }
+    }
+  }
+  // The mean drift, so that a resumed run's NAME.nc and NAME_drift_damping.csv have it too.
+  int drift_mask = 0;
+  for (int set = 0; set < 4; ++set) {
+    if (headings > 0 && drift_set(r, set).size() == headings) drift_mask |= 1 << set;
+  }
+  line += " " + std::to_string(drift_mask);
+  for (int set = 0; set < 4; ++set) {
+    if (!(drift_mask & (1 << set))) continue;
+    for (const bem::Vec6& f : drift_set(r, set)) {
+      for (int i = 0; i < 6; ++i) line += " " + exact(f(i));
     }
   }
   line += "\n";

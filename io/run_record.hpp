@@ -79,8 +79,10 @@ struct ResumePoint {
 
 /// Appends the results of one frequency to DIR/NAME.results.txt as one line (creating the file
 /// with its header line when `fresh`): omega, wavenumber, A (36, row-major), B (36), then per
-/// heading X_diffraction, X_Haskind, X_Froude-Krylov (6 complex each, re im), dimensional SI,
-/// %.17g. Flushed before returning; throws InputError if the file cannot be written.
+/// heading X_diffraction, X_Haskind, X_Froude-Krylov (6 complex each, re im), then the mean drift
+/// (a mask of the sets present: 1 momentum fixed, 2 momentum floating, 4 pressure fixed, 8 pressure
+/// floating; 6 components per heading of each), dimensional SI, %.17g. Flushed before returning;
+/// throws InputError if the file cannot be written.
 class ResultCheckpoint final {
  public:
   ResultCheckpoint(const std::filesystem::path& directory, const std::string& name, bool fresh);
