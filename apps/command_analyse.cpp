@@ -22,6 +22,7 @@
 #include "motion/sea_state_analysis.hpp"
 #include "motion/surface_elevation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <complex>
@@ -413,6 +414,10 @@ constexpr int demo_circumferential = 16;
 constexpr double demo_target_length = 5.0;
 constexpr double demo_surface_length = 2.0;
 constexpr double demo_growth = 1.4;
+/// The highest frequency the demo solves [rad/s]: its largest panels (about 6 m, the pontoon boxes'
+/// diagonals) resolve waves down to 5 panel lengths, λ = 2πg/ω² ≥ 31 m. Above it the coarse mesh
+/// fails the Haskind health check (8.7% at 1.6 rad/s); the model's own panelling solves them.
+constexpr double demo_max_omega = 1.4;
 
 void coarsen_for_demo(SpaceFrameModel& model) {
   model.panelling.circumferential = demo_circumferential;
@@ -420,6 +425,10 @@ void coarsen_for_demo(SpaceFrameModel& model) {
   model.panelling.surface_length = demo_surface_length;
   model.panelling.growth = demo_growth;
   for (Member& member : model.members) member.panelling = {};
+  if (model.solve) {
+    std::vector<double>& omega = model.solve->omega;
+    omega.erase(std::remove_if(omega.begin(), omega.end(), [](double w) { return w > demo_max_omega * (1 + 1e-9); }), omega.end());
+  }
 }
 
 std::optional<std::filesystem::path> find_demo_model(const char* argv0) {
@@ -497,7 +506,8 @@ io::Report demo_report(const AnalysisRun& run, const std::string& model_path, do
   report.notes.push_back("Model " + model_path + ", analysed by 'tethys demo' with a coarser panelling than the model's own (" +
                          std::to_string(demo_circumferential) + " panels around a column, " + general(demo_target_length) +
                          " m along the members, " + general(demo_surface_length) +
-                         " m at the free surface), irregular-frequency removal on (lid panels).");
+                         " m at the free surface), irregular-frequency removal on (lid panels), and frequencies up to " +
+                         general(demo_max_omega) + " rad/s only (the wavelengths these panels resolve).");
   if (run.motion_model.tethers.empty()) {
     report.notes.push_back("The model has no tethers (as in WAMIT's ISSC TLP test, with the mass equal to the displacement): "
                            "the platform floats freely, so surge, sway and yaw have no restoring stiffness and no natural period.");

@@ -114,16 +114,15 @@ DragLinearisation linearise_drag_regular(const Eigen::Vector2d& current, const E
   // Averages over one cycle by the trapezoidal rule, spectrally accurate for periodic integrands
   // (|u|u has a jump in its second derivative at u = 0: error O(N⁻³), < 1e-8 at N = 720).
   constexpr int n = 720;
-  Eigen::Matrix2d cuu = Eigen::Matrix2d::Zero(), cfu = Eigen::Matrix2d::Zero(), grad = Eigen::Matrix2d::Zero();
+  Eigen::Matrix2d cuu = Eigen::Matrix2d::Zero(), cfu = Eigen::Matrix2d::Zero();
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  std::array<Eigen::Vector2d, n> f, du;
+  std::array<Eigen::Vector2d, n> f, du, u;
   for (int k = 0; k < n; ++k) {
     const double phi = 2 * pi * k / n;
     du[k] = ar * std::cos(phi) - ai * std::sin(phi);  // Re{â e^{iφ}}
-    const Eigen::Vector2d u = current + du[k];
-    f[k] = u.norm() * u;
+    u[k] = current + du[k];
+    f[k] = u[k].norm() * u[k];
     mean += f[k] / n;
-    grad += drag_gradient(u) / n;
     cuu += du[k] * du[k].transpose() / n;
   }
   for (int k = 0; k < n; ++k) cfu += (f[k] - mean) * du[k].transpose() / n;
@@ -136,13 +135,25 @@ DragLinearisation linearise_drag_regular(const Eigen::Vector2d& current, const E
     d.gain = drag_gradient(current);  // no oscillation: the tangent at the current
     return d;
   }
+  // Least squares on each principal axis e_j of the orbit: G e_j = cov(f, ũ·e_j) / λ_j. Across a
+  // (nearly) straight orbit, λ_0 → 0, that quotient loses its digits (rounding in cov / λ_0: at
+  // λ_0 = 1e-12 λ_1 it was 1e-4 noisy, enough to stall the RAO iteration of a column in oblique
+  // waves). Its limit is the gradient weighted by 2 sin²φ' = 2 (1 − (ũ·e_1)²/(2λ_1)), with φ' the
+  // orbit's phase (expand f about the straight orbit: the even part drops, cov → λ_0·2⟨sin²φ' ∇f⟩),
+  // continuous with the quotient; it is used below 1e-6 λ_1, where its error is O(√(λ_0/λ_1)).
   d.gain.setZero();
+  const Eigen::Vector2d major = v.col(1);
   for (int j = 0; j < 2; ++j) {
     const Eigen::Vector2d e = v.col(j);
-    if (lambda(j) > 1e-12 * top) {
-      d.gain += (cfu * e / lambda(j)) * e.transpose();  // least squares on the span of ũ
+    if (j == 1 || lambda(j) > 1e-6 * top) {
+      d.gain += (cfu * e / lambda(j)) * e.transpose();
     } else {
-      d.gain += grad * e * e.transpose();  // across it: the cycle-averaged gradient
+      Eigen::Matrix2d weighted = Eigen::Matrix2d::Zero();
+      for (int k = 0; k < n; ++k) {
+        const double along = du[k].dot(major);
+        weighted += 2 * std::max(0.0, 1 - along * along / (2 * top)) * drag_gradient(u[k]) / n;
+      }
+      d.gain += weighted * e * e.transpose();
     }
   }
   return d;

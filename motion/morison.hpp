@@ -43,8 +43,9 @@ struct DragLinearisation {
 };
 
 /// Regular wave: ũ = Re{amplitude e^{iφ}} over one cycle; gain by least squares over the cycle
-/// (E[f ũᵀ] E[ũ ũᵀ]⁻¹, on the span of ũ; the average gradient across it). 1D, no current:
-/// gain = 8|û|/(3π) (Krolikowski & Gay 1980; docs eq. 6.2).
+/// (E[f ũᵀ] E[ũ ũᵀ]⁻¹ on the orbit's principal axes; across a straight or nearly straight orbit
+/// its limit, the gradient weighted by 2 sin² of the orbit phase). 1D, no current: gain =
+/// 8|û|/(3π) along the orbit, 4|û|/(3π) across it (Krolikowski & Gay 1980; docs eq. 6.2).
 [[nodiscard]] DragLinearisation linearise_drag_regular(const Eigen::Vector2d& current,
                                                       const Eigen::Vector2cd& amplitude);
 

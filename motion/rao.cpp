@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -172,6 +173,10 @@ RaoResult solve_raos(const LinearSystem& system, const HydroCoefficients& hydro,
       Gains g = gains_for(std::vector<Vec6c>(nw, Vec6c::Zero()), nullptr);  // body fixed to start
       Mat6 b;
       out.converged = false;
+      // Under-relaxed fixed point; the factor is halved whenever the change does not shrink (the
+      // iteration overshoots or cycles, as for a freely floating body whose drag is its only
+      // horizontal damping), down to a twentieth of the given one.
+      double relaxation = options.relaxation, previous = std::numeric_limits<double>::infinity();
       for (out.iterations = 1; out.iterations <= options.max_iterations; ++out.iterations) {
         for (std::size_t k = 0; k < nw; ++k) out.rao[k] = solve_at(k, g, b);
         const Gains next = gains_for(out.rao, &out.relative_velocity_sigma);
@@ -180,7 +185,9 @@ RaoResult solve_raos(const LinearSystem& system, const HydroCoefficients& hydro,
           out.converged = true;
           break;
         }
-        for (std::size_t s = 0; s < ns; ++s) g[s] += options.relaxation * (next[s] - g[s]);
+        if (out.change >= previous) relaxation = std::max(0.5 * relaxation, 0.05 * options.relaxation);
+        previous = out.change;
+        for (std::size_t s = 0; s < ns; ++s) g[s] += relaxation * (next[s] - g[s]);
       }
       out.iterations = std::min(out.iterations, options.max_iterations);
       for (std::size_t k = 0; k < nw; ++k) out.viscous_damping[k] = b;
@@ -198,7 +205,8 @@ RaoResult solve_raos(const LinearSystem& system, const HydroCoefficients& hydro,
         Gains g = gains_for(Vec6c::Zero());
         bool converged = false;
         int it = 1;
-        double change = 0;
+        // Under-relaxed as the stochastic iteration above, the factor halved when the change grows.
+        double change = 0, relaxation = options.relaxation, previous = std::numeric_limits<double>::infinity();
         for (; it <= options.max_iterations; ++it) {
           out.rao[k] = solve_at(k, g, out.viscous_damping[k]);
           const Gains next = gains_for(out.rao[k]);
@@ -207,7 +215,9 @@ RaoResult solve_raos(const LinearSystem& system, const HydroCoefficients& hydro,
             converged = true;
             break;
           }
-          for (std::size_t s = 0; s < ns; ++s) g[s] += options.relaxation * (next[s] - g[s]);
+          if (change >= previous) relaxation = std::max(0.5 * relaxation, 0.05 * options.relaxation);
+          previous = change;
+          for (std::size_t s = 0; s < ns; ++s) g[s] += relaxation * (next[s] - g[s]);
         }
         out.iterations = std::max(out.iterations, std::min(it, options.max_iterations));
         out.converged = out.converged && converged;

@@ -28,6 +28,34 @@ TEST(MotionDrag, RegularWaveGainIsEightOverThreePi) {
   EXPECT_NEAR(c.mean(0), u * u + 1.2 * 1.2 / 2, 1e-9);
 }
 
+// An orbit that is (nearly) a straight line, as a column's relative velocity in an oblique wave:
+// the gain across it is the least-squares limit 2⟨sin²φ |u|⟩ = 4 u0/(3π) (no current), to the
+// 720-point rule's 3e-5 (|u| has a kink: O(N⁻²)), reached continuously from elliptic orbits of
+// minor/major ratio δ (error O(δ)), and without the rounding noise of cov/λ₀ that the quotient
+// alone had near λ₀ = 1e-12 λ₁ (1e-4, which stalled the RAO iteration).
+TEST(MotionDrag, RegularGainAcrossAStraightOrbitIsContinuous) {
+  const double u0 = 1.7;
+  const Eigen::Vector2d along(std::sqrt(0.5), std::sqrt(0.5)), across(-std::sqrt(0.5), std::sqrt(0.5));
+  const auto gain_across = [&](double delta) {
+    const Eigen::Vector2cd amplitude = u0 * along.cast<std::complex<double>>() +
+                                       std::complex<double>(0, delta * u0) * across.cast<std::complex<double>>();
+    const DragLinearisation d = linearise_drag_regular(Eigen::Vector2d::Zero(), amplitude);
+    return across.dot(d.gain * across);
+  };
+  const double limit = 4 * u0 / (3 * pi), quadrature = 3e-5 * limit;
+  EXPECT_NEAR(gain_across(0.0), limit, quadrature);
+  for (const double delta : {1e-2, 1e-3, 1e-4, 1e-6}) {
+    EXPECT_NEAR(gain_across(delta), limit, 2 * delta * u0 + quadrature) << delta;
+  }
+  // Smooth in δ where the quotient was noisy.
+  for (const double delta : {1e-5, 1e-6, 1e-7}) {
+    EXPECT_NEAR(gain_across(delta), gain_across(0.1 * delta), 2 * delta * u0) << delta;
+  }
+  // Along the orbit, the 8/(3π) of the straight line.
+  const Eigen::Vector2cd straight = u0 * along.cast<std::complex<double>>();
+  EXPECT_NEAR(along.dot(linearise_drag_regular(Eigen::Vector2d::Zero(), straight).gain * along), 8 * u0 / (3 * pi), 1e-9 * u0);
+}
+
 // Gaussian u ~ N(U, σ²): gain E[2|u|] and mean E[|u|u] against the closed forms (K&G 1980); U = 0
 // gives Borgman's √(8/π) σ. The quadrature splits at the kink: agreement to 1e-9.
 TEST(MotionDrag, StochasticGainMatchesBorgmanAndKrolikowskiGay) {
