@@ -346,6 +346,9 @@ int analyse_model(AnalysisRun& run, const std::string& model_path, const std::st
     return status;
   }
   run.crest = crest.elevations();
+  // NAME.nc again with the member coefficients added (solve_mesh wrote the body's), as `solve
+  // MODEL.yaml` does: the BEM's own totals, before the Morison-only members join the assembly.
+  io::write_netcdf(std::filesystem::path(out) / (run.meshed.mesh.name + ".nc"), run.hydro, {}, &recorder.netcdf_members());
   // The motion solver takes the body assembled from the member terms (panelled shares, the
   // Morison-only members' inertia, the model's load factors by category); the Morison elements
   // then carry drag only, their inertia being in the assembly.

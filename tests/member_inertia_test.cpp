@@ -9,6 +9,7 @@
 #include "run_binary.hpp"
 
 #include <gtest/gtest.h>
+#include <netcdf.h>
 
 #include <unistd.h>
 
@@ -222,6 +223,13 @@ TEST(MemberInertia, FloatingColumnNodalLoadsBalanceTheRestoring) {
   std::string members_t, t, of, the, models, model_t;
   line >> members_t >> t >> of >> the >> models >> model_t;
   EXPECT_EQ(members_t, model_t) << run.error;
+
+  // analyse's NAME.nc carries the member coefficients too (io/netcdf_writer).
+  int nc = -1, var = -1;
+  ASSERT_EQ(nc_open((out / "column.nc").c_str(), NC_NOWRITE, &nc), NC_NOERR);
+  EXPECT_EQ(nc_inq_varid(nc, "member_added_mass", &var), NC_NOERR);
+  EXPECT_EQ(nc_inq_varid(nc, "morison_ca", &var), NC_NOERR);
+  nc_close(nc);
 
   io::WamitScales scales;
   bem::Mat6 C = io::read_wamit_hydrostatics(out / "column.hst", scales);
