@@ -126,7 +126,8 @@ void write_statistics_json(const std::filesystem::path& file, const std::vector<
           << ", \"sigma_low_frequency\": " << json_number(r.low_frequency.sigma)
           << ", \"tz_low_frequency_s\": " << json_number(r.low_frequency.tz)
           << ", \"mpm_low_frequency\": " << json_number(r.mpm_low_frequency)
-          << ", \"exponential_weight\": " << json_number(r.exponential_weight) << ", \"max\": " << json_number(r.maximum)
+          << ", \"exponential_weight\": " << json_number(r.exponential_weight)
+          << ", \"low_frequency_excursion\": " << (r.low_frequency_excursion ? "true" : "false") << ", \"max\": " << json_number(r.maximum)
           << ", \"min\": " << json_number(r.minimum) << "}";
     }
     out << "\n      ],\n      \"air_gaps\": [";

@@ -7,7 +7,9 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 
@@ -210,7 +212,22 @@ SeaStateStatistics sea_state_statistics(const MotionModel& model, const bem::Hyd
     lf.mass = system.mass + coefficients.added_mass(grid.front());
     lf.damping = out.viscous_damping + out.drift_damping + out.aerodynamic_damping + system.damping;
     lf.stiffness = system.stiffness;
-    out.low_frequency_computed = lf.stiffness(0, 0) > 0 && lf.stiffness(1, 1) > 0 && lf.stiffness(5, 5) > 0;
+    // A DOF without restoring (a freely floating body's surge, sway, yaw) responds as a damped free
+    // mass: finite (as an excursion over the duration, below) only with damping in it.
+    // A free DOF with no damping is unbounded unless the slow loads leave it alone (a yaw moment
+    // on an axisymmetric body: zero at every μ).
+    const double mu_first = (grid.back() - grid.front()) / 600;
+    const Mat6 load_first = newman_force_spectrum(drift, headings, spectrum, grid.front(), grid.back(), mu_first) +
+                            wind_force_spectrum(wind, ref, mu_first);
+    const std::array<bool, 6> free = unrestrained_dofs(lf);
+    std::string free_names, undamped_names;
+    for (int d = 0; d < 6; ++d) {
+      if (!free[static_cast<std::size_t>(d)]) continue;
+      free_names += (free_names.empty() ? "" : ", ") + std::string(mode_names[d]);
+      const bool loaded = load_first(d, d) > 1e-12 * load_first.diagonal().cwiseAbs().maxCoeff();
+      if (!(lf.damping(d, d) > 0) && loaded) undamped_names += (undamped_names.empty() ? "" : ", ") + std::string(mode_names[d]);
+    }
+    out.low_frequency_computed = undamped_names.empty();
     std::vector<Row6> combinations;
     for (const ResponseDefinition& d : defs) combinations.push_back(d.low_frequency);
     // The horizontal offset along the mean offset (or the mean heading), for the dynamic set-down.
@@ -227,16 +244,56 @@ SeaStateStatistics sea_state_statistics(const MotionModel& model, const bem::Hyd
     std::vector<SpectralStatistics> lf_stats(combinations.size());
     std::vector<double> lf_mpm(combinations.size(), 0.0), lf_weight(combinations.size(), 0.0);
     std::vector<double> lf_sigma_drift(combinations.size(), 0.0), lf_sigma_wind(combinations.size(), 0.0);
+    std::vector<bool> excursion(combinations.size(), false);
+    for (std::size_t c = 0; c < combinations.size(); ++c) {
+      for (int d = 0; d < 6; ++d) excursion[c] = excursion[c] || (free[static_cast<std::size_t>(d)] && combinations[c](d) != 0);
+    }
     if (!out.low_frequency_computed) {
-      out.notes.push_back("no restoring stiffness in surge, sway or yaw: the low-frequency (slow-drift, gust) response is not computed");
+      out.notes.push_back("no restoring stiffness and no damping in " + undamped_names +
+                          " under a slowly varying load: the low-frequency (slow-drift, gust) response is unbounded and not computed");
     } else {
+      if (!free_names.empty()) {
+        out.notes.push_back(
+            "no restoring stiffness in " + free_names +
+            ": the low-frequency response there is that of a damped free mass, not stationary (a random walk); "
+            "for responses involving it sigma LF is that of the excursion in the sea state's duration, "
+            "sqrt(int S_x 2(1 - cos mu T) dmu), and the LF extreme the expected largest excursion sigma_T sqrt(2/pi)");
+        // The unbalanced mean load drives a steady drift F/B on top of it.
+        // (Loads below 1e-6 of the largest force, per metre for moments, are round-off of a symmetric case.)
+        const Vec6 mean_load = out.mean_drift + out.mean_wind + out.current_load;
+        const double floor = 1e-6 * mean_load.head<3>().cwiseAbs().maxCoeff();
+        for (int d = 0; d < 6; ++d) {
+          if (!free[static_cast<std::size_t>(d)] || !(std::abs(mean_load(d)) > floor) || !(lf.damping(d, d) > 0)) continue;
+          const double speed = mean_load(d) / lf.damping(d, d);
+          char line[256];
+          std::snprintf(line, sizeof line,
+                        "%s: the mean load %.4g %s against the damping %.4g gives a steady drift of %.4g %s (%.4g %s in %.0f s), "
+                        "not in the statistics' mean",
+                        mode_names[d], mean_load(d), d < 3 ? "N" : "N m", lf.damping(d, d), speed, d < 3 ? "m/s" : "rad/s",
+                        speed * sea.duration, d < 3 ? "m" : "rad", sea.duration);
+          out.notes.push_back(line);
+        }
+      }
       const double mu_max = grid.back() - grid.front();
-      const std::vector<double> mu = low_frequency_grid(lf, mu_max);
+      const std::vector<double> mu = low_frequency_grid(lf, mu_max, 600, free_names.empty() ? 0.0 : sea.duration);
       lfr = low_frequency_response(
           lf, combinations, mu,
           [&](double m) { return newman_force_spectrum(drift, headings, spectrum, grid.front(), grid.back(), m); },
           [&](double m) { return wind_force_spectrum(wind, ref, m); });
       for (std::size_t c = 0; c < combinations.size(); ++c) {
+        if (excursion[c]) {
+          // Brownian excursion (T ≫ M/B): P(max_{t≤T} X > a) = 2(1 − Φ(a/σ_T)) (reflection
+          // principle), whose mean is σ_T √(2/π).
+          SpectralStatistics& x = lf_stats[c];
+          x.m0 = excursion_variance(mu, lfr.total[c], sea.duration);
+          x.sigma = std::sqrt(x.m0);
+          x.tz = std::numeric_limits<double>::quiet_NaN();
+          lf_sigma_drift[c] = std::sqrt(excursion_variance(mu, lfr.drift[c], sea.duration));
+          lf_sigma_wind[c] = std::sqrt(excursion_variance(mu, lfr.wind[c], sea.duration));
+          lf_mpm[c] = x.sigma * std::sqrt(2 / std::numbers::pi);
+          x.mpm = lf_mpm[c];
+          continue;
+        }
         lf_stats[c] = spectral_statistics(mu, lfr.total[c], sea.duration);
         lf_sigma_drift[c] = spectral_statistics(mu, lfr.drift[c], sea.duration).sigma;
         lf_sigma_wind[c] = spectral_statistics(mu, lfr.wind[c], sea.duration).sigma;
@@ -257,6 +314,7 @@ SeaStateStatistics sea_state_statistics(const MotionModel& model, const bem::Hyd
       row.sigma_wind_gust = lf_sigma_wind[i];
       row.mpm_low_frequency = lf_mpm[i];
       row.exponential_weight = lf_weight[i];
+      row.low_frequency_excursion = excursion[i] && out.low_frequency_computed;
       const double dynamic = combined_extreme(row.wave_frequency.mpm, row.wave_frequency.sigma, row.mpm_low_frequency,
                                               row.low_frequency.sigma);
       row.maximum = row.mean + dynamic;
@@ -268,7 +326,7 @@ SeaStateStatistics sea_state_statistics(const MotionModel& model, const bem::Hyd
     if (!decks.empty()) {
       std::vector<Vec3> at_extreme;
       const double extreme_offset = lf_mpm.back();
-      if (out.low_frequency_computed && extreme_offset > 0) {
+      if (out.low_frequency_computed && restrained && extreme_offset > 0) {
         // The equilibrium under the extra horizontal load that moves the platform by the LF extreme
         // along `along`: the set-down of the tether arcs (second order in the offset), which the
         // linear LF response cannot give.

@@ -49,6 +49,9 @@ struct ResponseStatisticsRow {
   SpectralStatistics low_frequency;    ///< LF response to both (independent loads)
   double mpm_low_frequency{0};         ///< the LF extreme (low_frequency_mpm)
   double exponential_weight{0};        ///< w of that rule
+  /// The response involves a DOF without restoring: low_frequency is the excursion over the duration
+  /// (σ_T, Tz not defined) and mpm_low_frequency the expected largest excursion (docs/motion_theory.md §16).
+  bool low_frequency_excursion{false};
   double maximum{0}, minimum{0};       ///< mean ± combined_extreme(WF, LF)
 };
 
@@ -56,7 +59,7 @@ struct AirGapRow {
   std::string name;
   double clearance{0};          ///< still-water clearance at the mean position [m]
   double static_set_down{0};    ///< downward displacement of the point at the static offset [m]
-  double dynamic_set_down{0};   ///< extra downward displacement at the extreme LF offset [m]
+  double dynamic_set_down{0};   ///< extra downward displacement at the extreme LF offset [m] (0 without horizontal restoring)
   double relative_sigma{0};     ///< σ of α η − w_z (WF) [m]
   double relative_extreme{0};   ///< combined WF + LF extreme of the relative motion [m]
   double minimum_air_gap{0};    ///< clearance − static − dynamic set-down − relative extreme [m]

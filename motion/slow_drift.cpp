@@ -159,9 +159,45 @@ Mat6 wave_drift_damping(const DriftCoefficients& drift, const std::vector<Spread
   return b;
 }
 
-std::vector<double> low_frequency_grid(const LowFrequencySystem& system, double mu_max, int uniform) {
+std::array<bool, 6> unrestrained_dofs(const LowFrequencySystem& system) {
+  std::array<bool, 6> free{};
+  for (int d = 0; d < 6; ++d) free[static_cast<std::size_t>(d)] = !(system.stiffness(d, d) > 0);
+  return free;
+}
+
+double excursion_switch_frequency(double duration) { return 2 * std::numbers::pi * (8 + 0.25) / duration; }
+
+double excursion_variance(const std::vector<double>& mu, const std::vector<double>& spectrum, double duration) {
+  if (mu.empty() || mu.size() != spectrum.size() || !(duration > 0)) return 0;
+  const double mu0 = excursion_switch_frequency(duration);
+  auto integrand = [&](double m, double s) { return m < mu0 ? s * 2 * (1 - std::cos(m * duration)) : 2 * s; };
+  // The velocity spectrum μ² S_x is smooth at μ = 0: the integrand there is its value × T².
+  double previous_mu = 0, previous = mu.front() * mu.front() * spectrum.front() * duration * duration;
+  double sum = 0, at_switch = 0;
+  for (std::size_t k = 0; k < mu.size(); ++k) {
+    const double value = integrand(mu[k], spectrum[k]);
+    if (previous_mu < mu0 && mu[k] >= mu0) {
+      const double w = (mu0 - previous_mu) / (mu[k] - previous_mu);
+      at_switch = (k == 0 ? spectrum[k] : (1 - w) * spectrum[k - 1] + w * spectrum[k]);
+    }
+    sum += 0.5 * (mu[k] - previous_mu) * (previous + value);
+    previous_mu = mu[k], previous = value;
+  }
+  return sum + 2 * at_switch / duration;
+}
+
+std::vector<double> low_frequency_grid(const LowFrequencySystem& system, double mu_max, int uniform, double duration) {
   std::vector<double> mu;
   for (int k = 1; k <= uniform; ++k) mu.push_back(mu_max * k / uniform);
+  const std::array<bool, 6> free = unrestrained_dofs(system);
+  if (duration > 0 && std::find(free.begin(), free.end(), true) != free.end()) {
+    // Resolve cos μT up to μ0 (8¼ periods, 24 points each), then the 1/μ² fall-off geometrically.
+    const double mu0 = excursion_switch_frequency(duration);
+    const int fine = 24 * 8 + 6;  // μ0 T = 2π (8 + 1/4): 198 steps of 2π/(24 T)
+    for (int k = 1; k <= fine; ++k) mu.push_back(mu0 * k / fine);
+    for (int k = 1; k <= 200; ++k) mu.push_back(mu0 * std::pow(50.0, k / 200.0));
+    mu.erase(std::remove_if(mu.begin(), mu.end(), [&](double x) { return x > mu_max; }), mu.end());
+  }
   // Undamped natural frequencies of (M, C): eigenvalues of M⁻¹ C (C is not symmetric: general solver).
   Eigen::EigenSolver<Mat6> solver(system.mass.inverse() * system.stiffness, false);
   for (int m = 0; m < 6; ++m) {

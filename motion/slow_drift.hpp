@@ -8,6 +8,7 @@
 #include "motion/spectra.hpp"
 #include "motion/spreading.hpp"
 
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -91,10 +92,33 @@ struct LowFrequencyResponse {
   std::vector<std::vector<double>> quasi_static;  ///< the total load through C⁻¹ alone (μ = 0 transfer)
 };
 
+/// The DOFs without restoring (C_dd ≤ 0): a freely floating body's surge, sway and yaw. Their
+/// low-frequency response is that of a damped free mass, (−μ²M + iμB) x = F.
+[[nodiscard]] std::array<bool, 6> unrestrained_dofs(const LowFrequencySystem& system);
+
 /// Grid of difference frequencies for the low-frequency response: `uniform` points on (0, mu_max],
 /// plus, around each undamped natural frequency of (M, C) below mu_max, points at relative offsets
-/// ±10^(−4 … −0.3) (the resonance peaks of a lightly damped system are 2ζ ω_n wide).
-[[nodiscard]] std::vector<double> low_frequency_grid(const LowFrequencySystem& system, double mu_max, int uniform = 600);
+/// ±10^(−4 … −0.3) (the resonance peaks of a lightly damped system are 2ζ ω_n wide). With a DOF
+/// without restoring and duration T > 0, also 24 points per period of cos μT up to
+/// excursion_switch_frequency(T) and 200 geometric ones from there to 50 times it (the excursion
+/// integral below, whose integrand varies on the scale 1/T and then like 1/μ²).
+[[nodiscard]] std::vector<double> low_frequency_grid(const LowFrequencySystem& system, double mu_max, int uniform = 600,
+                                                     double duration = 0);
+
+/// μ0 = 2π (8 + 1/4)/T [rad/s]: where excursion_variance stops resolving cos μT (cos μ0T = 0).
+[[nodiscard]] double excursion_switch_frequency(double duration);
+
+/// Variance of the excursion x(t + T) − x(t) of a low-frequency response over the duration T [s]
+/// from its one-sided spectrum S_x(μ) on the sorted grid `mu` [unit²]:
+///   σ_T² = ∫ S_x(μ) 2 (1 − cos μT) dμ.
+/// For a DOF without restoring S_x ~ S_F(0)/(B² μ²) as μ → 0: x is not stationary (a random walk,
+/// its own variance infinite) but its excursion in the duration is finite when there is damping.
+/// Trapezoidal rule on the grid up to μ0 = excursion_switch_frequency(T) (the integrand at μ = 0,
+/// V(0) T² with V = μ² S_x the velocity spectrum, from the first grid point), the mean 2 S_x of the
+/// oscillating factor above it, plus 2 S_x(μ0)/T, the leading term of −∫_μ0^∞ 2 S_x cos μT dμ by
+/// parts (sin μ0T = 1). For a damped free mass under white noise S0 it gives
+/// (S0/B²)[πT − (πM/B)(1 − e^{−BT/M})] (tests).
+[[nodiscard]] double excursion_variance(const std::vector<double>& mu, const std::vector<double>& spectrum, double duration);
 
 /// S_c(μ) = cᵀ H(μ) S_F(μ) H(μ)ᴴ c for each combination c (rows of `combinations`, 6 real
 /// coefficients: a DOF, a point's displacement component, a tether's tension sensitivity),

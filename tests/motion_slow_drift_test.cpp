@@ -9,7 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <complex>
 #include <numbers>
 
@@ -143,6 +145,53 @@ TEST(MotionSlowDrift, LowFrequencyResponseOfALightlyDampedOscillator) {
   EXPECT_LT(st.bandwidth, 0.5);                         // narrow-banded: Rayleigh side of the rule
   EXPECT_EQ(r.drift[0], r.total[0]);
   EXPECT_NEAR(r.quasi_static[0][10], s0 / (k * k), 1e-12 * s0 / (k * k));
+}
+
+TEST(MotionSlowDrift, ExcursionOfADampedFreeMassUnderWhiteNoiseMatchesTheClosedForm) {
+  // Surge without restoring, M ẍ + B ẋ = F, one-sided S_F = S0: x is a random walk, but its
+  // excursion in T has σ_T² = ∫ S0 2(1 − cos μT)/(μ²(μ²M² + B²)) dμ
+  //   = (S0/B²)[πT − (πM/B)(1 − e^{−BT/M})]
+  // (partial fractions; ∫ 2(1 − cos μT)/μ² = πT, ∫ cos μT/(μ²M² + B²) = π e^{−BT/M}/(2MB)), less the
+  // part above μ_max, ≈ 2 S0/(3 M² μ_max³). Diffusive (T = 108 M/B) and ballistic-to-diffusive (T = 3.6 M/B).
+  const double duration = 10800, b = 1e6, s0 = 1e10, mu_max = 2.0;
+  for (const double m : {1e8, 3e9}) {
+    LowFrequencySystem sys;
+    sys.mass = Mat6::Identity() * 1e9;
+    sys.stiffness = Mat6::Identity() * 1e12;
+    sys.damping = Mat6::Identity() * 1e9;
+    sys.mass(0, 0) = m, sys.stiffness(0, 0) = 0, sys.damping(0, 0) = b;
+    EXPECT_TRUE(unrestrained_dofs(sys)[0]);
+    EXPECT_FALSE(unrestrained_dofs(sys)[2]);
+    const std::vector<double> mu = low_frequency_grid(sys, mu_max, 600, duration);
+    Eigen::Matrix<double, 1, 6> row = Eigen::Matrix<double, 1, 6>::Zero();
+    row(0) = 1;
+    const LowFrequencyResponse r = low_frequency_response(
+        sys, {row}, mu, [&](double) { Mat6 s = Mat6::Zero(); s(0, 0) = s0; return s; }, [](double) { return Mat6::Zero(); });
+    const double variance = excursion_variance(mu, r.total[0], duration);
+    const double expected = s0 / (b * b) * (pi * duration - pi * m / b * (1 - std::exp(-b * duration / m))) -
+                            2 * s0 / (3 * m * m * std::pow(mu_max, 3));
+    std::printf("M/B = %.0f s: excursion sigma %.6g m, closed form %.6g m\n", m / b, std::sqrt(variance), std::sqrt(expected));
+    // 1e-3: the trapezoidal rule (24 points per period of cos μT, then geometric steps of 2%).
+    EXPECT_NEAR(variance / expected, 1.0, 1e-3) << "M = " << m;
+  }
+  // A restrained oscillator's excursion over a long T is that of two independent samples: 2σ².
+  LowFrequencySystem sys;
+  sys.mass = Mat6::Identity() * 1e9;
+  sys.stiffness = Mat6::Identity() * 1e12;
+  sys.damping = Mat6::Identity() * 1e9;
+  const double m = 5e7, k = 2e6, c = 2 * 0.05 * std::sqrt(k / m) * m;
+  sys.mass(0, 0) = m, sys.stiffness(0, 0) = k, sys.damping(0, 0) = c;
+  std::vector<double> mu = low_frequency_grid(sys, 2.0);
+  const std::vector<double> fine = low_frequency_grid(LowFrequencySystem{sys.mass, sys.damping, Mat6::Zero()}, 2.0, 600, duration);
+  mu.insert(mu.end(), fine.begin(), fine.end());
+  std::sort(mu.begin(), mu.end());
+  mu.erase(std::unique(mu.begin(), mu.end()), mu.end());
+  Eigen::Matrix<double, 1, 6> row = Eigen::Matrix<double, 1, 6>::Zero();
+  row(0) = 1;
+  const LowFrequencyResponse r = low_frequency_response(
+      sys, {row}, mu, [&](double) { Mat6 s = Mat6::Zero(); s(0, 0) = s0; return s; }, [](double) { return Mat6::Zero(); });
+  const double sigma2 = spectral_statistics(mu, r.total[0], duration).m0;
+  EXPECT_NEAR(excursion_variance(mu, r.total[0], duration) / (2 * sigma2), 1.0, 2e-3);
 }
 
 }  // namespace

@@ -159,6 +159,45 @@ TEST(StatisticsRun, TinyTlpSeaStatesEndToEnd) {
   fs::remove_all(dir);
 }
 
+// The tiny column floating freely (no tethers; mass = its displacement, CoG low enough to be
+// stable): surge and sway have no restoring, so their low-frequency response is the damped free
+// mass's excursion in the duration (not left blank), said in a note with the steady drift of the
+// unbalanced mean load; heave keeps its stationary LF statistics.
+TEST(StatisticsRun, FreelyFloatingColumnHasLowFrequencyExcursions) {
+  const fs::path dir = scratch("free");
+  std::string model = tiny_model("scatter.csv");
+  const auto cut = [&](const std::string& from, const std::string& to) {
+    const std::size_t a = model.find(from), b = model.find(to, a);
+    ASSERT_NE(a, std::string::npos) << from;
+    model.erase(a, b - a);
+  };
+  cut("tethers:\n", "solve:\n");
+  cut("scatter_diagram:", "statistics:\n");
+  cut("  mispositioning:", "\n\n");
+  const std::size_t mass = model.find("mass: {mass: 3800, centre_of_gravity: [0, 0, -0.5]");
+  ASSERT_NE(mass, std::string::npos);
+  model.replace(mass, std::string("mass: {mass: 3800, centre_of_gravity: [0, 0, -0.5]").size(),
+                "mass: {mass: 4830.1, centre_of_gravity: [0, 0, -0.9]");  // ρ π 1² 1.5 = 4830.1 kg
+  std::ofstream(dir / "free.yaml") << model;
+  const fs::path out = dir / "out";
+  const auto run = run_binary({"analyse", (dir / "free.yaml").string(), "--out", out.string(), "--threads", "1"}, {}, 120);
+  ASSERT_TRUE(run.exited()) << run.how() << "\n" << run.error;
+  ASSERT_EQ(run.exit_status, 0) << run.error << "\n" << model;
+  std::map<std::string, std::vector<std::string>> operating;
+  for (const auto& row : csv_rows(out / "statistics.csv")) {
+    if (row.size() > 1 && row[0] == "operating") operating[row[1]] = row;
+  }
+  ASSERT_TRUE(operating.count("surge") && operating.count("heave")) << file_bytes(out / "statistics.csv");
+  EXPECT_GT(std::stod(operating["surge"][9]), 0) << "sigma LF of surge: the excursion in the duration";
+  EXPECT_TRUE(operating["surge"][10].empty()) << "an excursion has no zero-crossing period";
+  EXPECT_FALSE(operating["heave"][9].empty()) << "heave is restrained: stationary LF statistics";
+  EXPECT_NE(run.error.find("no restoring stiffness in surge, sway, yaw: the low-frequency response there is that of a damped free mass"),
+            std::string::npos) << run.error;
+  EXPECT_NE(run.error.find("surge: the mean load"), std::string::npos) << run.error;
+  EXPECT_NE(file_bytes(out / "statistics.json").find("\"low_frequency_excursion\": true"), std::string::npos);
+  fs::remove_all(dir);
+}
+
 TEST(StatisticsRun, ScatterDiagramNotSummingToOneIsRefusedNamingTheFile) {
   const fs::path dir = scratch("badscatter");
   std::ofstream(dir / "bad_scatter.csv") << "hs\\tp,3,5\n0.2,0.5,0.25\n0.4,0,0.15\n";
