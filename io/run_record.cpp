@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <numbers>
 #include <optional>
@@ -293,6 +294,34 @@ std::optional<bem::FrequencyResult> parse_result_line(const std::string& line, s
 
 fs::path results_path(const fs::path& directory, const std::string& name) { return directory / (name + ".results.txt"); }
 
+/// The files written beside the five streamed ones, one line per period (and heading, mode or
+/// point), in frequency order and without a header: the mean drift NAME.8 and NAME.9, their
+/// NAME_fixed twins (with --cog), the field points' NAME.5p and NAME.6p.
+const char* const side_files[] = {".8", ".9", "_fixed.8", "_fixed.9", ".5p", ".6p"};
+
+/// Cuts `path` after its leading lines whose period (the first field) is one of `periods`, so
+/// that the lines of a frequency written before a kill, but not checkpointed, do not stay twice.
+void keep_complete_periods(const fs::path& path, const std::vector<double>& periods) {
+  std::error_code error;
+  if (!fs::exists(path, error)) return;
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::size_t keep = 0;
+  while (keep < text.size()) {
+    const std::size_t end = text.find('\n', keep);
+    if (end == std::string::npos) break;  // a line cut off by the kill
+    char* after = nullptr;
+    const double period = std::strtod(text.c_str() + keep, &after);
+    const bool complete = after != text.c_str() + keep &&
+                          std::any_of(periods.begin(), periods.end(), [&](double p) { return std::abs(period - p) <= 1e-5 * p; });
+    if (!complete) break;
+    keep = end + 1;
+  }
+  if (keep == text.size()) return;
+  fs::resize_file(path, keep, error);
+  if (error) throw InputError("--resume: cannot truncate " + path.string() + ": " + error.message());
+}
+
 }  // namespace
 
 std::string mesh_fingerprint(const PanelMesh& mesh) {
@@ -419,6 +448,11 @@ ResumePoint prepare_resume(const fs::path& directory, const std::string& name, c
     fs::resize_file(files[f].path, keep, error);
     if (error) throw InputError("--resume: cannot truncate " + files[f].path.string() + ": " + error.message());
   }
+  std::vector<double> periods;  // as the WAMIT files print them; ω = 0 and ∞ have no side lines
+  for (std::size_t k = 0; k < complete; ++k) {
+    if (omega[k] > 0 && std::isfinite(omega[k])) periods.push_back(2 * std::numbers::pi / omega[k]);
+  }
+  for (const char* extension : side_files) keep_complete_periods(directory / (name + extension), periods);
   for (std::size_t k = 0; k < complete; ++k) {
     const LinedFile& f = files[4];
     const std::size_t begin = k == 0 ? blocks[4].start : blocks[4].ends[k - 1];

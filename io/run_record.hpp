@@ -70,7 +70,8 @@ struct ResumePoint {
 
 /// Prepares DIR for `tethys solve --resume`: reads DIR/NAME.run.json, checks that it was written
 /// with `settings` (all but mesh_path), finds the complete frequencies, truncates the five streamed
-/// files after the last of them, and reads their results back. With no record and no result file
+/// files after the last of them (and the side files NAME.8, .9, _fixed.8, _fixed.9, .5p, .6p after
+/// their lines of those periods), and reads their results back. With no record and no result file
 /// in DIR there is nothing to resume: returns earlier_run = false and touches nothing. Throws
 /// InputError (one line naming the file and the setting that differs) when results exist without a
 /// record, the record is unreadable, or a setting differs; the files are left untouched then.

@@ -24,7 +24,8 @@ using testing::run_binary;
 // Every file a solve writes; all must match byte for byte.
 const std::vector<std::string> result_files{"hemisphere.1",          "hemisphere.2",          "hemisphere.3",
                                             "hemisphere.hst",        "hemisphere.health.txt", "hemisphere.results.txt",
-                                            "hemisphere.run.json",   "hemisphere.nc"};
+                                            "hemisphere.run.json",   "hemisphere.nc",         "hemisphere.8",
+                                            "hemisphere.9",          "hemisphere_drift_damping.csv"};
 
 class Resume : public ::testing::Test {
  protected:
@@ -62,8 +63,9 @@ TEST_F(Resume, StoppedRunResumedIsByteIdenticalToAnUninterruptedOne) {
   EXPECT_FALSE(fs::exists(dir_ / "part" / "hemisphere.nc")) << "NAME.nc is written at the end only";
 
   // A kill in the middle of the third period leaves part of its lines: add the first 150 bytes of
-  // the third period of NAME.1 and NAME.2 (two whole lines and a cut-off one) from the full run.
-  for (const char* extension : {"1", "2"}) {
+  // the third period of NAME.1 and NAME.2 (two whole lines and a cut-off one) from the full run,
+  // and of the mean drift files NAME.8 and NAME.9, which are written before the checkpoint.
+  for (const char* extension : {"1", "2", "8", "9"}) {
     const fs::path part = dir_ / "part" / (std::string("hemisphere.") + extension);
     const std::string have = file_bytes(part), want = file_bytes(dir_ / "full" / (std::string("hemisphere.") + extension));
     ASSERT_LT(have.size() + 150, want.size());
