@@ -88,6 +88,7 @@ class DeepWaterGreen final : public WaveGreenFunction {
     return deep_water_wave_part(K_, d, decay * j0, decay * j1);
   }
   bool has_seabed_image() const override { return false; }
+  bool deep_water() const override { return true; }
   double wavenumber() const override { return K_; }
 
  private:

@@ -40,7 +40,7 @@ constexpr double u_step = 1.0 / (polar_nu - 1);
 typedef double Node __attribute__((vector_size(32)));
 
 // Cubic Lagrange weights for the 4 nodes at offsets −1, 0, 1, 2 around t ∈ [0, 1).
-inline void cubic_weights(double t, double w[4]) {
+[[gnu::always_inline]] inline void cubic_weights(double t, double w[4]) {
   const double tm1 = t - 1, tm2 = t - 2, tp1 = t + 1;
   w[0] = -t * tm1 * tm2 / 6;
   w[1] = tp1 * tm1 * tm2 / 2;
@@ -186,6 +186,7 @@ class TabulatedDeepWaterGreen final : public WaveGreenFunction {
     wave_part_many(K_, count, R, z, zeta, out);
   }
   bool has_seabed_image() const override { return false; }
+  bool deep_water() const override { return true; }
   double wavenumber() const override { return K_; }
 
  private:

@@ -39,6 +39,9 @@ class WaveGreenFunction {
   [[nodiscard]] virtual bool has_seabed_image() const = 0;
   /// Wavenumber k of the propagating mode [1/m] (ω² = g k tanh k h).
   [[nodiscard]] virtual double wavenumber() const = 0;
+  /// True when the wave part is the deep-water one at K = wavenumber(), so that its derivatives of
+  /// any order follow from value and ∂/∂R (bem/far_moment_correction.hpp uses that).
+  [[nodiscard]] virtual bool deep_water() const { return false; }
 };
 
 /// Non-dimensional principal-value integral of the deep-water wave part and its derivatives:
@@ -50,8 +53,10 @@ struct DeepWaterIntegral {
 
 /// The dimensional deep-water wave part at K from f and its derivatives and e^{−Y}J0(X),
 /// e^{−Y}J1(X): G = 2K f − 2πiK e^{−Y}J0, ∂/∂R = K ∂/∂X, ∂/∂z = ∂/∂ζ = −K ∂/∂Y.
-/// Inline: the tabulated kernels call it once per point.
-[[nodiscard]] inline WavePart deep_water_wave_part(double K, const DeepWaterIntegral& d, double decay_j0, double decay_j1) {
+/// Always inlined: the tabulated kernels call it once per point, from their AVX2 clones too (a
+/// plain inline function is not inlined across the target boundary).
+[[nodiscard, gnu::always_inline]] inline WavePart deep_water_wave_part(double K, const DeepWaterIntegral& d, double decay_j0,
+                                                                  double decay_j1) {
   constexpr double two_pi = 6.283185307179586476925286766559;
   const double K2 = K * K;
   WavePart w;

@@ -6,7 +6,9 @@
 //  2. lid rows (points, not panels: no transpose) × base panels;
 //  3. near pairs (field point within WaveQuadrature::near_distance diameters of the panel's
 //     free-surface image, where the wave part's log singularity makes the centroid rule poor): the
-//     Gauss rule minus the centroid value of pass 1 or 2 is added.
+//     Gauss rule minus the value of pass 1 or 2 is added.
+// Passes 1 and 2 use the centroid and, in deep water, its second-moment correction
+// (bem/far_moment_correction.hpp: no extra kernel call; pass 3 takes it off again).
 // The Rankine parts (exact, Newman 1986) are combined into parities once, in the constructor.
 #include "bem/influence_matrices.hpp"
 
@@ -27,12 +29,110 @@ using cdouble = std::complex<double>;
 constexpr int tile = 64;
 constexpr int max_batch = tile * 4;
 
+// The wave-part entries of one batch of centroid pairs, both orientations (see pass 1): entry a
+// is (field point x_bi, panel o·bj) with ∂G/∂ζ, entry b (x_bj, panel o·bi) the transposed one with
+// ∂G/∂z; with `moments`, the deep-water second-moment terms (bem/far_moment_correction.hpp). The
+// batch's data are first copied into contiguous arrays so that the arithmetic is one straight loop
+// over them, vectorised (compiled for AVX2 and for baseline x86-64, chosen at load time).
+struct EntrySide {
+  // Field point minus centroid, and the panel's normal, area and halved second moments.
+  double dx[max_batch], dy[max_batch], nx[max_batch], ny[max_batch], nz[max_batch], area[max_batch];
+  double mxx[max_batch], mxy[max_batch], myy[max_batch], mxz[max_batch], myz[max_batch], mzz[max_batch];
+};
+
+struct PairBatch {
+  double R[max_batch], Z[max_batch];
+  double g[8][max_batch];  // value, ∂/∂R, ∂/∂z, ∂/∂ζ as (re, im)
+  EntrySide a, b;
+  double out[8][max_batch];  // s_a, d_a, s_b, d_b as (re, im)
+};
+
+// Adds the moment terms of one entry (the contraction of add_second_moment_terms, grouped by
+// derivative with G_RRR = −G_RZZ − c3 folded in; m holds M/2).
+struct Derivatives {
+  double RoR[2], ZZ[2], RZ[2], c3[2], RRZ[2], RZoR[2], RZZ[2], ZZZ[2];
+};
+
+[[gnu::always_inline]] inline void moment_entry(const Derivatives& h, double ex, double ey, double mxx, double mxy, double myy,
+                                                double mxz, double myz, double mzz, double nx, double ny, double nz,
+                                                double* s, double* d) {
+  const double Mex = mxx * ex + mxy * ey, Mey = mxy * ex + myy * ey;
+  const double m_ee = ex * Mex + ey * Mey, tr = mxx + myy, m_e = mxz * ex + myz * ey;
+  const double n_e = nx * ex + ny * ey, q = nx * Mex + ny * Mey, m_n = mxz * nx + myz * ny;
+  const double s1 = tr - 2 * m_ee, s2 = mzz - m_ee, s3 = 2 * m_e;
+  const double a1 = m_ee * n_e;
+  const double c_c3 = 2 * q - 3 * n_e * m_ee + n_e * tr - a1;
+  const double c_RRZ = 2 * m_e * n_e + nz * m_ee;
+  const double c_RZoR = 2 * (m_n - m_e * n_e) + nz * (tr - m_ee);
+  const double c_RZZ = mzz * n_e + 2 * nz * m_e - a1;
+  const double c_ZZZ = nz * mzz;
+  for (int c = 0; c < 2; ++c) {
+    s[c] += h.RoR[c] * s1 + h.ZZ[c] * s2 + h.RZ[c] * s3;
+    d[c] += h.c3[c] * c_c3 + h.RRZ[c] * c_RRZ + h.RZoR[c] * c_RZoR + h.RZZ[c] * c_RZZ + h.ZZZ[c] * c_ZZZ;
+  }
+}
+
+template <bool moments>
+[[gnu::always_inline]] inline void pair_entries_loop(int count, double K, PairBatch& B) {
+  const double K2 = 2 * K;
+#pragma omp simd
+  for (int k = 0; k < count; ++k) {
+    const double Rk = B.R[k];
+    // 1/R without a branch; on the axis dx = dy = 0 and ∂G/∂R = 0, so what it multiplies vanishes.
+    const double inv_R = 1.0 / (Rk > 1e-300 ? Rk : 1e-300);
+    const double g[8] = {B.g[0][k], B.g[1][k], B.g[2][k], B.g[3][k], B.g[4][k], B.g[5][k], B.g[6][k], B.g[7][k]};
+    // n·∇_ξ G with ∂R/∂ξ_h = −(x − ξ)_h / R.
+    const double ra = (B.a.nx[k] * B.a.dx[k] + B.a.ny[k] * B.a.dy[k]) * inv_R;
+    const double rb = (B.b.nx[k] * B.b.dx[k] + B.b.ny[k] * B.b.dy[k]) * inv_R;
+    const double Aa = B.a.area[k], Ab = B.b.area[k];
+    double sa[2] = {Aa * g[0], Aa * g[1]};
+    double da[2] = {Aa * (B.a.nz[k] * g[6] - ra * g[2]), Aa * (B.a.nz[k] * g[7] - ra * g[3])};
+    double sb[2] = {Ab * g[0], Ab * g[1]};
+    double db[2] = {Ab * (B.b.nz[k] * g[4] - rb * g[2]), Ab * (B.b.nz[k] * g[5] - rb * g[3])};
+    if constexpr (moments) {
+      // The derivatives of deep_wave_derivatives (far_moment_correction.hpp), (re, im) parts.
+      const double Z = B.Z[k];
+      const double rho2 = Rk * Rk + Z * Z, rho = std::sqrt(rho2);
+      const double i3 = 1.0 / (rho * rho2), i5 = i3 / rho2;
+      const double sZ = -Z * i3, sRR = -i3 + 3 * Rk * Rk * i5, sRZ = 3 * Rk * Z * i5, sZZ = -i3 + 3 * Z * Z * i5;
+      const bool axis = Rk <= 1e-6 * rho;
+      Derivatives h;
+      for (int c = 0; c < 2; ++c) {
+        const double sc = c == 0 ? 1.0 : 0.0;  // the 1/ρ terms are real
+        h.ZZ[c] = K * g[6 + c] + sc * K2 * sZ;
+        h.RoR[c] = axis ? -0.5 * h.ZZ[c] : g[2 + c] * inv_R;
+        const double RR = -h.ZZ[c] - h.RoR[c];
+        h.RZ[c] = K * g[2 + c] - sc * K2 * Rk * i3;
+        h.RZoR[c] = K * h.RoR[c] - sc * K2 * i3;
+        h.c3[c] = axis ? 0.0 : (RR - h.RoR[c]) * inv_R;
+        h.RZZ[c] = K * h.RZ[c] + sc * K2 * sRZ;
+        h.ZZZ[c] = K * h.ZZ[c] + sc * K2 * sZZ;
+        h.RRZ[c] = K * RR + sc * K2 * sRR;
+      }
+      // e = (c − x)_h / R, from the field point to the centroid; any unit vector on the axis.
+      const bool origin = !(Rk > 0);
+      moment_entry(h, origin ? 1.0 : -B.a.dx[k] * inv_R, -B.a.dy[k] * inv_R, B.a.mxx[k], B.a.mxy[k], B.a.myy[k], B.a.mxz[k],
+                   B.a.myz[k], B.a.mzz[k], B.a.nx[k], B.a.ny[k], B.a.nz[k], sa, da);
+      moment_entry(h, origin ? 1.0 : -B.b.dx[k] * inv_R, -B.b.dy[k] * inv_R, B.b.mxx[k], B.b.mxy[k], B.b.myy[k], B.b.mxz[k],
+                   B.b.myz[k], B.b.mzz[k], B.b.nx[k], B.b.ny[k], B.b.nz[k], sb, db);
+    }
+    B.out[0][k] = sa[0], B.out[1][k] = sa[1], B.out[2][k] = da[0], B.out[3][k] = da[1];
+    B.out[4][k] = sb[0], B.out[5][k] = sb[1], B.out[6][k] = db[0], B.out[7][k] = db[1];
+  }
+}
+
+[[gnu::target_clones("arch=haswell", "default")]]
+void pair_entries(int count, double K, bool moments, PairBatch& batch) {
+  if (moments) pair_entries_loop<true>(count, K, batch);
+  else pair_entries_loop<false>(count, K, batch);
+}
+
 }  // namespace
 
 InfluenceMatrices::InfluenceMatrices(const PanelMesh& hull, const SymmetryGroup& group, const std::vector<Vec3>& collocation,
                                      const std::vector<PanelEdges>& edges, const std::vector<PanelEdges>& surface_image,
                                      const std::vector<PanelEdges>& seabed_image, const WaveQuadrature& quadrature)
-    : group_(group) {
+    : group_(group), far_second_moments_(quadrature.far_second_moments) {
   if (quadrature.near_order < 1 || quadrature.near_order > 4) throw std::invalid_argument("near quadrature order must be 1..4");
   nb_ = static_cast<int>(group.base.size());
   rows_ = static_cast<int>(collocation.size());
@@ -48,6 +148,9 @@ InfluenceMatrices::InfluenceMatrices(const PanelMesh& hull, const SymmetryGroup&
     nx_.push_back(p.normal.x()), ny_.push_back(p.normal.y()), nz_.push_back(p.normal.z());
     area_.push_back(p.area);
     near_points_.push_back(quadrature_points(p, quadrature.near_order));
+    PanelSecondMoments m = panel_second_moments(p);
+    for (double* v : {&m.xx, &m.xy, &m.yy, &m.xz, &m.yz, &m.zz}) *v *= 0.5;  // the ½ of ½ M : ∇∇f
+    moments_.push_back(m);
   }
   near_.resize(rows_);
   for (int r = 0; r < rows_; ++r) {
@@ -96,6 +199,16 @@ InfluenceMatrices::InfluenceMatrices(const PanelMesh& hull, const SymmetryGroup&
   }
 }
 
+void InfluenceMatrices::add_moment_terms(const DeepWaveDerivatives& g, double R, int row, int panel, cdouble& source,
+                                         cdouble& dipole) const {
+  // e = (c − x)_h / R, from the field point to the centroid; any unit vector on the axis.
+  double ex = 1, ey = 0;
+  if (R > 0) ex = (cx_[panel] - x_[row]) / R, ey = (cy_[panel] - y_[row]) / R;
+  PanelSecondMoments m = moments_[panel];  // stored halved
+  for (double* v : {&m.xx, &m.xy, &m.yy, &m.xz, &m.yz, &m.zz}) *v *= 2;
+  add_second_moment_terms(g, ex, ey, m, nx_[panel], ny_[panel], nz_[panel], source, dipole);
+}
+
 std::size_t InfluenceMatrices::near_pair_count() const {
   std::size_t count = 0;
   for (const auto& row : near_) count += row.size();
@@ -124,46 +237,65 @@ void InfluenceMatrices::assemble(const WaveGreenFunction& green, std::vector<Eig
 
 void InfluenceMatrices::assemble_hull_tile(const WaveGreenFunction& green, int tile_i, int tile_j,
                                            std::vector<Eigen::MatrixXcd>& lhs, std::vector<Eigen::MatrixXcd>& source) const {
-  const int order = group_.order;
+  switch (group_.order) {
+    case 1: return assemble_hull_tile<1>(green, tile_i, tile_j, lhs, source);
+    case 2: return assemble_hull_tile<2>(green, tile_i, tile_j, lhs, source);
+    default: return assemble_hull_tile<4>(green, tile_i, tile_j, lhs, source);
+  }
+}
+
+// The group order as a constant, so that the loops over operations and parities unroll.
+template <int order>
+void InfluenceMatrices::assemble_hull_tile(const WaveGreenFunction& green, int tile_i, int tile_j,
+                                           std::vector<Eigen::MatrixXcd>& lhs, std::vector<Eigen::MatrixXcd>& source) const {
   const int i0 = tile_i * tile, i1 = std::min(nb_, i0 + tile);
   const int j0 = tile_j * tile, j1 = std::min(nb_, j0 + tile);
-  double R[max_batch], zf[max_batch], zs[max_batch];
+  double zf[max_batch], zs[max_batch];
   WavePart w[max_batch];
+  thread_local PairBatch batch;  // ~60 kB: kept off the stack
+  const bool moments = far_second_moments_ && green.deep_water();
+  auto side = [&](EntrySide& e, int k, int row, int panel) {
+    e.dx[k] = x_[row] - cx_[panel], e.dy[k] = y_[row] - cy_[panel];
+    e.nx[k] = nx_[panel], e.ny[k] = ny_[panel], e.nz[k] = nz_[panel], e.area[k] = area_[panel];
+    if (!moments) return;
+    const PanelSecondMoments& m = moments_[panel];  // halved in the constructor
+    e.mxx[k] = m.xx, e.mxy[k] = m.xy, e.myy[k] = m.yy, e.mxz[k] = m.xz, e.myz[k] = m.yz, e.mzz[k] = m.zz;
+  };
   for (int bj = j0; bj < j1; ++bj) {
     // Diagonal tiles: the upper triangle bi <= bj only (bi == bj is its own transpose).
     const int i_end = tile_i == tile_j ? bj + 1 : i1;
     int count = 0;
     for (int bi = i0; bi < i_end; ++bi) {
       for (int o = 0; o < order; ++o) {
+        // Entry (bi, o·bj), field point x_bi and panel j; entry (bj, o·bi) has the same R, z and
+        // ζ swapped, so ∂G/∂ζ there is ∂G/∂z here.
         const int j = group_.image[bj][o];
-        const double dx = x_[bi] - cx_[j], dy = y_[bi] - cy_[j];
-        R[count] = std::sqrt(dx * dx + dy * dy);
+        side(batch.a, count, bi, j);
+        side(batch.b, count, bj, group_.image[bi][o]);
+        const double dx = batch.a.dx[count], dy = batch.a.dy[count];
+        batch.R[count] = std::sqrt(dx * dx + dy * dy);
         zf[count] = z_[bi];
         zs[count] = cz_[j];
+        batch.Z[count] = zf[count] + zs[count];
         ++count;
       }
     }
-    green.evaluate_many(static_cast<std::size_t>(count), R, zf, zs, w);
+    green.evaluate_many(static_cast<std::size_t>(count), batch.R, zf, zs, w);
+    for (int k = 0; k < count; ++k) {
+      const double* g = reinterpret_cast<const double*>(&w[k]);
+      for (int c = 0; c < 8; ++c) batch.g[c][k] = g[c];
+    }
+    pair_entries(count, green.wavenumber(), moments, batch);
     int k = 0;
     for (int bi = i0; bi < i_end; ++bi) {
       cdouble s_ij[4]{}, d_ij[4]{}, s_ji[4]{}, d_ji[4]{};
       for (int o = 0; o < order; ++o, ++k) {
-        const WavePart& g = w[k];
-        const double inv_R = R[k] > 0 ? 1.0 / R[k] : 0.0;
-        // Entry (bi, o·bj): field point x_bi, panel j. n·∇_ξ G with ∂R/∂ξ_h = −(x − ξ)_h / R.
-        const int j = group_.image[bj][o];
-        const double radial = (nx_[j] * (x_[bi] - cx_[j]) + ny_[j] * (y_[bi] - cy_[j])) * inv_R;
-        const cdouble s = area_[j] * g.value;
-        const cdouble d = area_[j] * (nz_[j] * g.d_dzeta - radial * g.d_dR);
-        // Entry (bj, o·bi): the same R, z and ζ swapped, so ∂G/∂ζ there is ∂G/∂z here.
-        const int jt = group_.image[bi][o];
-        const double radial_t = (nx_[jt] * (x_[bj] - cx_[jt]) + ny_[jt] * (y_[bj] - cy_[jt])) * inv_R;
-        const cdouble st = area_[jt] * g.value;
-        const cdouble dt = area_[jt] * (nz_[jt] * g.d_dz - radial_t * g.d_dR);
+        const cdouble sa(batch.out[0][k], batch.out[1][k]), da(batch.out[2][k], batch.out[3][k]);
+        const cdouble sb(batch.out[4][k], batch.out[5][k]), db(batch.out[6][k], batch.out[7][k]);
         for (int p = 0; p < order; ++p) {
           const double chi = group_.character[p][o];
-          s_ij[p] += chi * s, d_ij[p] += chi * d;
-          s_ji[p] += chi * st, d_ji[p] += chi * dt;
+          s_ij[p] += chi * sa, d_ij[p] += chi * da;
+          s_ji[p] += chi * sb, d_ji[p] += chi * db;
         }
       }
       for (int p = 0; p < order; ++p) {
@@ -184,6 +316,8 @@ void InfluenceMatrices::assemble_lid_row(const WaveGreenFunction& green, int row
   double R[max_batch], zf[max_batch], zs[max_batch];
   WavePart w[max_batch];
   const int chunk = max_batch / order;
+  const bool moments = far_second_moments_ && green.deep_water();
+  const double K = green.wavenumber();
   for (int b0 = 0; b0 < nb_; b0 += chunk) {
     const int b1 = std::min(nb_, b0 + chunk);
     int count = 0;
@@ -205,8 +339,9 @@ void InfluenceMatrices::assemble_lid_row(const WaveGreenFunction& green, int row
         const int j = group_.image[b][o];
         const double inv_R = R[k] > 0 ? 1.0 / R[k] : 0.0;
         const double radial = (nx_[j] * (x_[row] - cx_[j]) + ny_[j] * (y_[row] - cy_[j])) * inv_R;
-        const cdouble s = area_[j] * w[k].value;
-        const cdouble d = area_[j] * (nz_[j] * w[k].d_dzeta - radial * w[k].d_dR);
+        cdouble s = area_[j] * w[k].value;
+        cdouble d = area_[j] * (nz_[j] * w[k].d_dzeta - radial * w[k].d_dR);
+        if (moments) add_moment_terms(deep_wave_derivatives(K, R[k], zf[k] + zs[k], w[k]), R[k], row, j, s, d);
         for (int p = 0; p < order; ++p) s_p[p] += group_.character[p][o] * s, d_p[p] += group_.character[p][o] * d;
       }
       for (int p = 0; p < order; ++p) {
@@ -223,6 +358,8 @@ void InfluenceMatrices::add_near_corrections(const WaveGreenFunction& green, int
   double R[max_points], zf[max_points], zs[max_points], weight[max_points], radial[max_points];
   WavePart w[max_points];
   const double x = x_[row], y = y_[row], z = z_[row];
+  const bool moments = far_second_moments_ && green.deep_water();
+  const double K = green.wavenumber();
   for (const NearPair& pair : near_[row]) {
     const int j = pair.panel;
     // The Gauss points with their weights, and the centroid with −area (the value already in place).
@@ -243,6 +380,13 @@ void InfluenceMatrices::add_near_corrections(const WaveGreenFunction& green, int
     for (int k = 0; k < count; ++k) {
       s += weight[k] * w[k].value;
       d += weight[k] * (nz_[j] * w[k].d_dzeta - radial[k] * w[k].d_dR);
+    }
+    if (moments) {
+      // Pass 1 or 2 wrote the centroid value with its moment terms: take those off as well.
+      cdouble sm = 0, dm = 0;
+      const int c = count - 1;
+      add_moment_terms(deep_wave_derivatives(K, R[c], zf[c] + zs[c], w[c]), R[c], row, j, sm, dm);
+      s -= sm, d -= dm;
     }
     for (int p = 0; p < group_.order; ++p) {
       const double chi = group_.character[p][pair.op];

@@ -3,6 +3,7 @@
 // part added per frequency. The assembly engine of the solver (bem/solver.cpp owns the LU).
 #pragma once
 
+#include "bem/far_moment_correction.hpp"
 #include "bem/green_function.hpp"
 #include "bem/rankine.hpp"
 #include "mesher/panel_mesh.hpp"
@@ -27,12 +28,13 @@ struct SymmetryGroup {
 /// How the wave part of G is integrated over a panel. The wave part is smooth except for a log
 /// singularity where the field point meets the panel's free-surface image (r' → 0), so a panel
 /// within `near_distance` of its diameters of that image gets the `near_order` × `near_order`
-/// Gauss rule and every other panel the centroid (1 point). Defaults from
-/// tests/wave_quadrature_test.cpp: A, B and X within 1.7e-4 (K a 0.3) and 4.6e-4 (K a 2) of the
-/// all-pairs 4 × 4 reference; the far centroid rule is what remains.
+/// Gauss rule and every other panel the centroid (1 point), in deep water with the panel's
+/// second-moment correction (bem/far_moment_correction.hpp; no extra kernel call). Defaults from
+/// tests/wave_quadrature_test.cpp (A, B and X against the all-pairs 4 × 4 reference).
 struct WaveQuadrature {
-  double near_distance{3.0};  ///< [panel diameters]
-  int near_order{3};          ///< 1..4
+  double near_distance{3.0};      ///< [panel diameters]
+  int near_order{3};              ///< 1..4
+  bool far_second_moments{true};  ///< deep water: the centroid rule's O(d²) term on far panels
 };
 
 /// Frequency-independent data of one mesh and the per-frequency assembly.
@@ -64,8 +66,14 @@ class InfluenceMatrices final {
   };
   void assemble_hull_tile(const WaveGreenFunction& green, int tile_i, int tile_j, std::vector<Eigen::MatrixXcd>& lhs,
                           std::vector<Eigen::MatrixXcd>& source) const;
+  template <int order>
+  void assemble_hull_tile(const WaveGreenFunction& green, int tile_i, int tile_j, std::vector<Eigen::MatrixXcd>& lhs,
+                          std::vector<Eigen::MatrixXcd>& source) const;
   void assemble_lid_row(const WaveGreenFunction& green, int row, std::vector<Eigen::MatrixXcd>& lhs,
                         std::vector<Eigen::MatrixXcd>& source) const;
+  // The far rule's second-moment terms of entry (row, full panel) into source and dipole.
+  void add_moment_terms(const DeepWaveDerivatives& g, double R, int row, int panel, std::complex<double>& source,
+                        std::complex<double>& dipole) const;
   void add_near_corrections(const WaveGreenFunction& green, int row, std::vector<Eigen::MatrixXcd>& lhs,
                             std::vector<Eigen::MatrixXcd>& source) const;
 
@@ -75,6 +83,8 @@ class InfluenceMatrices final {
   std::vector<double> x_, y_, z_;
   std::vector<double> cx_, cy_, cz_, nx_, ny_, nz_, area_;
   std::vector<std::vector<QuadraturePoint>> near_points_;  // per full panel, near_order² points
+  std::vector<PanelSecondMoments> moments_;                // per full panel, about its centroid
+  bool far_second_moments_{true};
   std::vector<std::vector<NearPair>> near_;                // per row
   // Rankine parts per parity, rows × nb: S and 2π δ − D.
   std::vector<Eigen::MatrixXd> rankine_source_, rankine_lhs_;

@@ -34,7 +34,7 @@ struct SolverOptions {
   /// panels' centroids (PanelKind::lid) or, without lid panels, at points generated inside the
   /// waterline; the over-determined system is solved by least squares (QR).
   bool remove_irregular_frequencies{false};
-  /// Near/far switch of the wave part's panel quadrature (the defaults hold A, B, X to 5e-4 of an
+  /// Near/far switch of the wave part's panel quadrature (in deep water the defaults hold A, B, X to 1e-4 of an
   /// all-pairs 4 × 4 rule; tests/wave_quadrature_test.cpp).
   WaveQuadrature wave_quadrature;
 };
