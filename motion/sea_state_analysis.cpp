@@ -259,12 +259,17 @@ SeaStateStatistics sea_state_statistics(const MotionModel& model, const bem::Hyd
             "for responses involving it sigma LF is that of the excursion in the sea state's duration, "
             "sqrt(int S_x 2(1 - cos mu T) dmu), and the LF extreme the expected largest excursion sigma_T sqrt(2/pi)");
         // The unbalanced mean load drives a steady drift F/B on top of it.
-        // (Loads below 1e-6 of the largest force, per metre for moments, are round-off of a symmetric case.)
+        // Said where it moves the body more than 1 mm or 1e-4 rad in the duration and the load is
+        // not round-off of a symmetric case: below 1e-6 of the largest force (moments: times the
+        // radius of gyration √(M66/M11)).
         const Vec6 mean_load = out.mean_drift + out.mean_wind + out.current_load;
-        const double floor = 1e-6 * mean_load.head<3>().cwiseAbs().maxCoeff();
+        const double force = mean_load.head<3>().cwiseAbs().maxCoeff();
+        const double arm = lf.mass(0, 0) > 0 ? std::sqrt(std::abs(lf.mass(5, 5) / lf.mass(0, 0))) : 1.0;
         for (int d = 0; d < 6; ++d) {
-          if (!free[static_cast<std::size_t>(d)] || !(std::abs(mean_load(d)) > floor) || !(lf.damping(d, d) > 0)) continue;
+          if (!free[static_cast<std::size_t>(d)] || !(lf.damping(d, d) > 0)) continue;
+          if (!(std::abs(mean_load(d)) > 1e-6 * force * (d < 3 ? 1.0 : arm))) continue;
           const double speed = mean_load(d) / lf.damping(d, d);
+          if (!(std::abs(speed * sea.duration) > (d < 3 ? 1e-3 : 1e-4))) continue;
           char line[256];
           std::snprintf(line, sizeof line,
                         "%s: the mean load %.4g %s against the damping %.4g gives a steady drift of %.4g %s (%.4g %s in %.0f s), "

@@ -172,7 +172,7 @@ TEST(StatisticsRun, FreelyFloatingColumnHasLowFrequencyExcursions) {
     model.erase(a, b - a);
   };
   cut("tethers:\n", "solve:\n");
-  cut("scatter_diagram:", "statistics:\n");
+  cut("  - {name: spread", "statistics:\n");  // one long-crested sea state, no scatter diagram
   cut("  mispositioning:", "\n\n");
   const std::size_t mass = model.find("mass: {mass: 3800, centre_of_gravity: [0, 0, -0.5]");
   ASSERT_NE(mass, std::string::npos);
