@@ -579,6 +579,46 @@ io::Report demo_report(const AnalysisRun& run, const std::string& model_path, do
   report.plots.push_back({"RAO amplitudes, heading " + heading + " deg", "period [s]", "amplitude per unit wave amplitude",
                           {surge, heave, pitch}});
 
+  // Mean surge drift, far field (momentum) and near field (pressure): the floating body's when it
+  // was solved, else the fixed body's, as the statistics use them.
+  io::PlotSeries far{"far field (momentum)", {}, {}}, near{"near field (pressure)", {}, {}};
+  bool floating_drift = false;
+  for (const bem::FrequencyResult& f : run.hydro.frequencies) {
+    const double t = 2 * pi / f.omega;
+    const auto add = [&](const bem::FrequencyResult::MeanDriftSet& set, io::PlotSeries& series) {
+      const std::vector<bem::Vec6>& d = set.floating.empty() ? set.fixed : set.floating;
+      if (!set.floating.empty()) floating_drift = true;
+      if (h0 < d.size()) series.x.push_back(t), series.y.push_back(d[h0](0) / 1e3);
+    };
+    add(f.drift_momentum, far);
+    add(f.drift_pressure, near);
+  }
+  if (!far.x.empty() || !near.x.empty()) {
+    report.plots.push_back({std::string("Mean surge drift force, heading ") + heading + " deg, body " +
+                                (floating_drift ? "floating" : "held fixed"),
+                            "period [s]", "F1 [kN/m^2]", {far, near}});
+  }
+  // Tether tension transfer functions (the responses named "T:tension").
+  const motion::ResponseTable& table = run.result.transfer_functions;
+  const std::size_t t0 = nearest_heading(table.heading_deg, 0.0);
+  std::vector<io::PlotSeries> tensions;
+  for (std::size_t r = 0; r < table.response.size() && t0 < table.value.size(); ++r) {
+    const std::string& name = table.response[r];
+    const std::string suffix = ":tension";
+    if (name.size() <= suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
+    io::PlotSeries series{name.substr(0, name.size() - suffix.size()), {}, {}};
+    for (std::size_t k = 0; k < table.omega.size() && k < table.value[t0].size(); ++k) {
+      series.x.push_back(2 * pi / table.omega[k]), series.y.push_back(std::abs(table.value[t0][k][r]) / 1e3);
+    }
+    tensions.push_back(std::move(series));
+  }
+  if (!tensions.empty()) {
+    report.plots.push_back({"Tether tension amplitude, heading " + general(table.heading_deg[t0]) + " deg", "period [s]",
+                            "|T| [kN/m]", tensions});
+  } else {
+    report.notes.push_back("No tether-tension curves: the model has no tethers.");
+  }
+
   io::Table timings{"Run timings", {"stage", "wall time [s]"}, {}};
   timings.rows.push_back({"read model", fixed(run.read_seconds, 2)});
   timings.rows.push_back({"mesh", fixed(run.mesh_seconds, 2)});

@@ -164,7 +164,10 @@ TEST(AnalyseRun, DemoUsesTethysDataAndWritesTheReport) {
   EXPECT_NE(html.find("Run timings"), std::string::npos);
   std::size_t svgs = 0;
   for (std::size_t p = html.find("<svg "); p != std::string::npos; p = html.find("<svg ", p + 1)) ++svgs;
-  EXPECT_EQ(svgs, 5u);  // the mesh picture; A33, B33, |X1| and |X3|, RAOs
+  EXPECT_EQ(svgs, 7u);  // the mesh picture; A33, B33, |X1| and |X3|, RAOs, mean drift, tether tensions
+  EXPECT_NE(html.find("Mean surge drift force, heading 0 deg"), std::string::npos);
+  EXPECT_NE(html.find("Tether tension amplitude, heading 0 deg"), std::string::npos);
+  EXPECT_NE(html.find(">T4</text>"), std::string::npos);  // one curve per tether, named
   // The mesh picture: the column's panels, tagged and named in the legend.
   EXPECT_NE(html.find("coloured by member</h2>"), std::string::npos);
   EXPECT_GT(html.find("data-member=\"1\""), html.find("Mesh: "));
