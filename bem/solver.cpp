@@ -35,6 +35,9 @@
 
 // OpenBLAS's own thread count (the LU); declared here to avoid including its cblas.h.
 extern "C" void openblas_set_num_threads(int num_threads);
+// BLAS C = alpha op(A) op(B) + beta C, complex double (Fortran interface, column major).
+extern "C" void zgemm_(const char* transa, const char* transb, const int* m, const int* n, const int* k, const void* alpha,
+                       const void* a, const int* lda, const void* b, const int* ldb, const void* beta, void* c, const int* ldc);
 
 namespace tethys::bem {
 namespace {
@@ -324,7 +327,13 @@ FrequencyResult BemSolver::solve(double omega, const std::vector<double>& headin
     for (Eigen::Index b = 0; b < nb; ++b) {
       for (int o = 0; o < g.order; ++o) sigma_p.row(b) += (g.character[par][o] / g.order) * sigma.row(g.image[b][o]);
     }
-    Eigen::MatrixXcd phi_p = -(s.source[par] * sigma_p);
+    // φ_p = −S_p σ_p by BLAS (OpenBLAS's zgemm: ~3× Eigen's product on one core at 2,048 panels).
+    Eigen::MatrixXcd phi_p(static_cast<Eigen::Index>(s.rows), m);
+    {
+      const int gm = static_cast<int>(s.rows), gn = static_cast<int>(m), gk = static_cast<int>(nb);
+      const cdouble alpha(-1, 0), beta(0, 0);
+      zgemm_("N", "N", &gm, &gn, &gk, &alpha, s.source[par].data(), &gm, sigma_p.data(), &gk, &beta, phi_p.data(), &gm);
+    }
     const auto t_lu = std::chrono::steady_clock::now();
     const lapack_int rows = static_cast<lapack_int>(s.rows);
     if (s.rows == s.nb) {
