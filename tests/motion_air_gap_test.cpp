@@ -146,13 +146,11 @@ TEST(MotionAirGap, CrestAmplificationOfABottomMountedCylinderGivesTheClosedFormS
     const double far = std::abs(maccamy_fuchs_elevation(kw, c.a, std::hypot(150.0, 40.0), std::atan2(40.0, -150.0)));
     EXPECT_NEAR(far, 1.0, 0.07);  // scattered amplitude ~ √(2/(π kr)) |J_n'/H_n'| at kr ≈ 100
   }
-}
 
-TEST(MotionAirGap, RadiatedElevationIsTheBemFloatingBodyField) {
-  // At a solved frequency the interpolated total elevation for motions ξ is the BEM's
-  // −(iω/g)(φ_D + Σ iω ξ_j φ_j) (bem::field_point_response) exactly, and the incident wave with ξ = 0
-  // far away matches motion's undisturbed elevation (same phase convention).
-  const SolvedCylinder& c = cylinder();
+  // The radiated part (in this test: the BEM solve is its cost): at a solved frequency the
+  // interpolated total elevation for motions ξ is the BEM's −(iω/g)(φ_D + Σ iω ξ_j φ_j)
+  // (bem::field_point_response) to round-off, which also checks that motion's incident phase
+  // e^{−ik(x cos β + y sin β)} is the BEM's (the scattered ratio is put back on it).
   Vec6c xi;
   xi << cdouble(0.3, -0.1), cdouble(0.05, 0.02), cdouble(-0.2, 0.4), cdouble(0.01, 0.0), cdouble(0.0, -0.03), cdouble(0.02, 0.01);
   for (std::size_t f = 0; f < c.fields.size(); ++f) {
