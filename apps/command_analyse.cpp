@@ -6,6 +6,7 @@
 #include "apps/cli_options.hpp"
 #include "apps/model_to_motion.hpp"
 #include "apps/hybrid_recorder.hpp"
+#include "apps/moored_drift.hpp"
 #include "apps/solve_mesh.hpp"
 #include "hybrid/assembly.hpp"
 #include "hybrid/member_loads.hpp"
@@ -335,20 +336,24 @@ int analyse_model(AnalysisRun& run, const std::string& model_path, const std::st
   stage = std::chrono::steady_clock::now();
   // The hybrid step rides along the solve: each frequency lumped per member as it is solved.
   HybridRecorder recorder(run.meshed, env, ref, solve.heading_deg, out, false);
+  // The potentials stay for the mean drift with the motions the analysis will find.
+  MooredDrift moored(run.meshed.mesh, env, solve.heading_deg, ref);
   // The air-gap points' elevation rides along too, when there are sea states to use it.
   CrestFieldPoints crest(run.sections.statistics.sea_states.empty() ? std::vector<motion::ResponsePoint>{}
                                                                     : run.sections.statistics.deck_points,
                          solve.heading_deg, env);
   if (const int status = solve_mesh(solve, run.meshed.mesh, env, 1.0, run.meshed.mesh.name, &run.hydro,
-                                    [&](const bem::FrequencyResult& result) { recorder(result); },
+                                    [&](const bem::FrequencyResult& result) {
+                                      recorder(result);
+                                      moored.keep(result);
+                                    },
                                     [&](const bem::FrequencyResult& result, const bem::BemSolver& solver) { crest(result, solver); });
       status != 0) {
     return status;
   }
   run.crest = crest.elevations();
-  // NAME.nc again with the member coefficients added (solve_mesh wrote the body's), as `solve
-  // MODEL.yaml` does: the BEM's own totals, before the Morison-only members join the assembly.
-  io::write_netcdf(std::filesystem::path(out) / (run.meshed.mesh.name + ".nc"), run.hydro, {}, &recorder.netcdf_members());
+  // The BEM's own totals, before the Morison-only members join the assembly: NAME.nc's content.
+  bem::HydroDatabase bem_totals = run.hydro;
   // The motion solver takes the body assembled from the member terms (panelled shares, the
   // Morison-only members' inertia, the model's load factors by category); the Morison elements
   // then carry drag only, their inertia being in the assembly.
@@ -371,6 +376,20 @@ int analyse_model(AnalysisRun& run, const std::string& model_path, const std::st
   options.loads.current = run.sections.current;  // current drag in the statics and the drag linearisation
   options.loads.wind = motion::mean_wind_load(run.sections.statistics.wind, run.motion_model.reference_point);
   run.result = motion::analyse(run.motion_model, run.hydro, options);
+  // The mean drift with these motions replaces the freely floating one (none was computed) for
+  // the slow-drift statistics and in NAME.8/.9; NAME.nc is written again with it and with the
+  // member coefficients (solve_mesh wrote the body's alone), as `solve MODEL.yaml` does.
+  if (const std::size_t n = moored.apply(bem_totals, run.result.raos); n > 0) {
+    for (bem::FrequencyResult& f : run.hydro.frequencies) {
+      for (const bem::FrequencyResult& g : bem_totals.frequencies) {
+        if (g.omega == f.omega) f.drift_momentum = g.drift_momentum, f.drift_pressure = g.drift_pressure;
+      }
+    }
+    moored.write(out, run.meshed.mesh.name, bem_totals);
+    say("mean drift with the analysed motions at " + std::to_string(n) + " frequencies: " + run.meshed.mesh.name + ".8/.9 (" +
+        run.meshed.mesh.name + "_fixed.8/.9: the body held fixed)");
+  }
+  io::write_netcdf(std::filesystem::path(out) / (run.meshed.mesh.name + ".nc"), bem_totals, {}, &recorder.netcdf_members());
   run.motion_seconds = seconds_since(stage);
 
   stage = std::chrono::steady_clock::now();
