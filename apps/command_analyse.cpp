@@ -506,6 +506,9 @@ void add_statistics(const AnalysisRun& run, io::Report& report) {
   report.notes.push_back("Statistics: the wave crest is the " + run.statistics.front().crest_source +
                          "; drift coefficients: " + run.statistics.front().drift_source + ".");
   if (run.statistics.size() > 1) {
+    // Without surge restoring the low-frequency parts are excursions over the sea state's duration.
+    const bool excursion = !run.statistics.front().rows.empty() && run.statistics.front().rows[0].low_frequency_excursion;
+    if (excursion) drift.name += " (excursion in the duration)", gust.name += " (excursion in the duration)";
     report.plots.push_back({"Surge response components against peak period", "Tp [s]", "sigma [m]", {wf, drift, gust}});
   }
 }
