@@ -92,8 +92,8 @@ template <bool moments>
     if constexpr (moments) {
       // The derivatives of deep_wave_derivatives (far_moment_correction.hpp), (re, im) parts.
       const double Z = B.Z[k];
-      const double rho2 = Rk * Rk + Z * Z, rho = std::sqrt(rho2);
-      const double i3 = 1.0 / (rho * rho2), i5 = i3 / rho2;
+      const double rho2 = Rk * Rk + Z * Z, inv_rho = 1.0 / std::sqrt(rho2), rho = rho2 * inv_rho;
+      const double i2 = inv_rho * inv_rho, i3 = i2 * inv_rho, i5 = i3 * i2;
       const double sZ = -Z * i3, sRR = -i3 + 3 * Rk * Rk * i5, sRZ = 3 * Rk * Z * i5, sZZ = -i3 + 3 * Z * Z * i5;
       const bool axis = Rk <= 1e-6 * rho;
       Derivatives h;

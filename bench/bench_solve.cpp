@@ -1,6 +1,8 @@
 // End-to-end timing of the BEM on truncated-cylinder meshes of about 500, 2000 and 4000 panels,
 // full and with two planes of symmetry, 10 frequencies, 6 radiation + 1 diffraction problems, on
-// 1 and 2 threads, deep water, and finite depth (h = 2 drafts) on the full mesh. Prints per
+// 1 and 2 threads, deep water, and finite depth (h = 2 drafts) on the full mesh; on 1 thread also
+// deep water with the plain centroid rule on far pairs ("inf, centroid": what the far panels'
+// second-moment correction costs, bem/far_moment_correction.hpp). Prints per
 // frequency the total, assembly, LU and the rest, the LU's GFLOP/s, the assembly's cost per
 // panel pair, and the ratios to a bare OpenBLAS zgetrf of the same N timed in the same run (the
 // issue's targets are ratios: wall-clock times on a shared machine are not comparable between runs).
@@ -50,6 +52,7 @@ struct MeshSize {
 struct Case {
   bool symmetry;
   double depth;
+  bool far_moments{true};  // false: the plain centroid rule on far pairs (what the moments cost)
 };
 
 }  // namespace
@@ -70,10 +73,12 @@ int main(int argc, char** argv) {
       const double bare = bare_lu_seconds(n);
       std::vector<Case> cases{{false, std::numeric_limits<double>::infinity()}, {true, std::numeric_limits<double>::infinity()}};
       if (n < 3000) cases.push_back({false, 2 * draft});  // finite depth: same mesh, h = 2 drafts
+      if (threads == 1) cases.push_back({false, std::numeric_limits<double>::infinity(), false});
       for (const Case& c : cases) {
         bem::SolverOptions options;
         options.threads = threads;
         options.symmetry = bem::SymmetryPlanes{c.symmetry, c.symmetry};
+        options.wave_quadrature.far_second_moments = c.far_moments;
         bem::Environment environment;
         environment.depth = c.depth;
         bem::BemSolver solver(mesh, environment, options);
@@ -93,7 +98,7 @@ int main(int argc, char** argv) {
         const double pair_ns = assembly / (order * nb * nb) * 1e9;
         char depth[32];
         if (std::isfinite(c.depth)) std::snprintf(depth, sizeof depth, "%.0f m", c.depth);
-        else std::snprintf(depth, sizeof depth, "inf");
+        else std::snprintf(depth, sizeof depth, c.far_moments ? "inf" : "inf, centroid");
         std::printf("| %d | %s | %s | %d | %.3f | %.3f | %.3f | %.3f | %.1f | %.1f | %.3f | %.2f | %.2f |\n", n,
                     c.symmetry ? "x, y" : "none", depth, threads, total, assembly, lu, total - assembly - lu, gflops,
                     pair_ns, bare, total / bare, assembly / bare);
