@@ -29,22 +29,27 @@ using cdouble = std::complex<double>;
 constexpr int tile = 64;
 constexpr int max_batch = tile * 4;
 
+// Length of each array of the batch: a power-of-two stride (256 doubles, 2 kB) would put all of
+// them in the same two sets of the L1 cache and evict each other; 8 doubles more spreads them.
+constexpr int lane = max_batch + 8;
+
 // The wave-part entries of one batch of centroid pairs, both orientations (see pass 1): entry a
 // is (field point x_bi, panel o·bj) with ∂G/∂ζ, entry b (x_bj, panel o·bi) the transposed one with
 // ∂G/∂z; with `moments`, the deep-water second-moment terms (bem/far_moment_correction.hpp). The
 // batch's data are first copied into contiguous arrays so that the arithmetic is one straight loop
-// over them, vectorised (compiled for AVX2 and for baseline x86-64, chosen at load time).
+// over them (compiled for AVX2 and for baseline x86-64, chosen at load time; the moment branch
+// runs scalar: GCC does not vectorise it).
 struct EntrySide {
   // Field point minus centroid, and the panel's normal, area and halved second moments.
-  double dx[max_batch], dy[max_batch], nx[max_batch], ny[max_batch], nz[max_batch], area[max_batch];
-  double mxx[max_batch], mxy[max_batch], myy[max_batch], mxz[max_batch], myz[max_batch], mzz[max_batch];
+  double dx[lane], dy[lane], nx[lane], ny[lane], nz[lane], area[lane];
+  double mxx[lane], mxy[lane], myy[lane], mxz[lane], myz[lane], mzz[lane];
 };
 
 struct PairBatch {
-  double R[max_batch], Z[max_batch];
-  double g[8][max_batch];  // value, ∂/∂R, ∂/∂z, ∂/∂ζ as (re, im)
+  double R[lane], Z[lane];
+  double g[8][lane];  // value, ∂/∂R, ∂/∂z, ∂/∂ζ as (re, im)
   EntrySide a, b;
-  double out[8][max_batch];  // s_a, d_a, s_b, d_b as (re, im)
+  double out[8][lane];  // s_a, d_a, s_b, d_b as (re, im)
 };
 
 // Adds the moment terms of one entry (the contraction of add_second_moment_terms, grouped by
