@@ -14,6 +14,35 @@ using cdouble = std::complex<double>;
 /// results: the moment of a complex force must stay linear in the force).
 Vec3c cross(const Vec3& r, const Vec3c& f) { return cross_matrix(r).cast<cdouble>() * f; }
 
+/// Σ joints of one pair of columns (force, moment about the joint) as a load about `reference_point`.
+Vec6c joint_sum(const FrequencyLoads& loads, const Vec3& reference_point, Vec3c JointLoad::*force, Vec3c JointLoad::*moment) {
+  Vec6c total = Vec6c::Zero();
+  for (const JointLoad& j : loads.joints) {
+    total.head<3>() += j.*force;
+    total.tail<3>() += j.*moment + cross(j.position - reference_point, j.*force);
+  }
+  return total;
+}
+
+/// Joint `id` of `joints`, appended at `position` when it is not there yet.
+JointLoad& joint_of(std::vector<JointLoad>& joints, const std::string& id, const Vec3& position) {
+  const auto found = std::find_if(joints.begin(), joints.end(), [&](const JointLoad& j) { return j.joint == id; });
+  if (found != joints.end()) return *found;
+  JointLoad added;
+  added.joint = id;
+  added.position = position;
+  joints.push_back(added);
+  return joints.back();
+}
+
+/// Where `point` lies along the member's joint-to-joint line, 0 at joint a, 1 at joint b (½ for
+/// coincident joints): a force there splits (1 − t, t) between the joints and keeps its line of action.
+double joint_fraction(const MemberAxis& axis, const Vec3& point) {
+  const Vec3 ja = axis.joint_a_position, jb = axis.joint_b_position;
+  const double span = (jb - ja).squaredNorm();
+  return span > 0 ? (point - ja).dot(jb - ja) / span : 0.5;
+}
+
 }  // namespace
 
 std::vector<Vec6c> group_loads(const MemberFrequencyShares& shares, std::size_t heading, const Vec6c* motions) {
@@ -35,17 +64,7 @@ FrequencyLoads member_loads(const MemberFrequencyShares& shares, const std::vect
   out.omega = shares.omega;
   out.heading_deg = heading_deg;
   std::map<int, std::size_t> member_slot;
-  std::map<std::string, std::size_t> joint_slot;
-  const auto joint = [&](const std::string& id, const Vec3& position) -> JointLoad& {
-    const auto [it, inserted] = joint_slot.emplace(id, out.joints.size());
-    if (inserted) {
-      JointLoad j;
-      j.joint = id;
-      j.position = position;
-      out.joints.push_back(j);
-    }
-    return out.joints[it->second];
-  };
+  const auto joint = [&](const std::string& id, const Vec3& position) -> JointLoad& { return joint_of(out.joints, id, position); };
   // Member load points first (the mid-point of each member's stretch of axis, its segments'
   // stretches joined), so segments can be moved onto them.
   for (const MemberShare& m : per_member(shares).groups) {
@@ -73,13 +92,11 @@ FrequencyLoads member_loads(const MemberFrequencyShares& shares, const std::vect
     }
     // Split between the end joints at the point's fraction along the joint-to-joint line: the
     // two parts have no moment about p; the correction is shared equally.
-    const Vec3 ja = axis->joint_a_position, jb = axis->joint_b_position;
-    const double span = (jb - ja).squaredNorm();
-    const double t = span > 0 ? (p - ja).dot(jb - ja) / span : 0.5;
-    JointLoad& a = joint(axis->joint_a, ja);
+    const double t = joint_fraction(*axis, p);
+    JointLoad& a = joint(axis->joint_a, axis->joint_a_position);
     a.force += (1 - t) * force;
     a.moment += 0.5 * correction;
-    JointLoad& b = joint(axis->joint_b, jb);
+    JointLoad& b = joint(axis->joint_b, axis->joint_b_position);
     b.force += t * force;
     b.moment += 0.5 * correction;
   }
@@ -101,43 +118,22 @@ void add_inertia_loads(FrequencyLoads& loads, const std::vector<MemberAxis>& axe
     }
     row->inertia_force += inertia.force;
     row->inertia_moment += inertia.moment + cross(inertia.centre - row->point, inertia.force);
-    const auto joint = [&](const std::string& id, const Vec3& position) -> JointLoad& {
-      auto j = std::find_if(loads.joints.begin(), loads.joints.end(), [&](const JointLoad& x) { return x.joint == id; });
-      if (j != loads.joints.end()) return *j;
-      JointLoad added;
-      added.joint = id;
-      added.position = position;
-      loads.joints.push_back(added);
-      return loads.joints.back();
-    };
-    const Vec3 ja = axis.joint_a_position, jb = axis.joint_b_position;
-    const double span = (jb - ja).squaredNorm();
-    const double t = span > 0 ? (inertia.centre - ja).dot(jb - ja) / span : 0.5;
-    JointLoad& a = joint(axis.joint_a, ja);
+    const double t = joint_fraction(axis, inertia.centre);
+    JointLoad& a = joint_of(loads.joints, axis.joint_a, axis.joint_a_position);
     a.inertia_force += (1 - t) * inertia.force;
     a.inertia_moment += 0.5 * inertia.moment;
-    JointLoad& b = joint(axis.joint_b, jb);
+    JointLoad& b = joint_of(loads.joints, axis.joint_b, axis.joint_b_position);
     b.inertia_force += t * inertia.force;
     b.inertia_moment += 0.5 * inertia.moment;
   }
 }
 
 Vec6c joint_inertia_total(const FrequencyLoads& loads, const Vec3& reference_point) {
-  Vec6c total = Vec6c::Zero();
-  for (const JointLoad& j : loads.joints) {
-    total.head<3>() += j.inertia_force;
-    total.tail<3>() += j.inertia_moment + cross(j.position - reference_point, j.inertia_force);
-  }
-  return total;
+  return joint_sum(loads, reference_point, &JointLoad::inertia_force, &JointLoad::inertia_moment);
 }
 
 Vec6c joint_total(const FrequencyLoads& loads, const Vec3& reference_point) {
-  Vec6c total = Vec6c::Zero();
-  for (const JointLoad& j : loads.joints) {
-    total.head<3>() += j.force;
-    total.tail<3>() += j.moment + cross(j.position - reference_point, j.force);
-  }
-  return total;
+  return joint_sum(loads, reference_point, &JointLoad::force, &JointLoad::moment);
 }
 
 }  // namespace tethys::hybrid

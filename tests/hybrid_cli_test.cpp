@@ -18,21 +18,8 @@
 
 namespace {
 
+using tethys::testing::read_csv;
 using tethys::testing::run_binary;
-
-std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    std::vector<std::string> row;
-    std::stringstream cells(line);
-    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(cell);
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 // A column (3 segments) in 30 m of water with a Morison-only brace beside it.
 constexpr const char* model_yaml = R"(name: column_and_brace

@@ -155,21 +155,6 @@ TEST(MemberInertia, JointsSumToTheMembersRigidBodyLoad) {
   EXPECT_NEAR(hybrid::member_mass(axes), 3000.0 * 12 + 500.0 * std::sqrt(101.0), 1e-9);
 }
 
-std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    std::vector<std::string> row;
-    std::stringstream cells(line);
-    std::string cell;
-    while (std::getline(cells, cell, ',')) row.push_back(cell);
-    rows.push_back(row);
-  }
-  return rows;
-}
-
 // End to end: a freely floating column (diameter 1.5 m, 12 panels around, draft 1.5 m, freeboard 0.1 m, no
 // drag, no tethers) whose mass is all in its member (mass_per_length, the model's mass
 // properties those of the same rod). The motion equation [−ω²(M + A) − iωB + C] ξ = X then says
@@ -237,11 +222,11 @@ TEST(MemberInertia, FloatingColumnNodalLoadsBalanceTheRestoring) {
   C(4, 4) += -mass * g * zg;
 
   std::map<double, Vec6c> raos;
-  for (const auto& row : read_csv(out / "raos.csv")) {
+  for (const auto& row : tethys::testing::read_csv(out / "raos.csv")) {
     raos[std::stod(row[0])](std::stoi(row[2]) - 1) = cdouble(std::stod(row[3]), std::stod(row[4]));
   }
   std::map<double, Vec6c> nodal;
-  const auto joints = read_csv(out / "member_loads" / "joints_heading_0.csv");
+  const auto joints = tethys::testing::read_csv(out / "member_loads" / "joints_heading_0.csv");
   ASSERT_EQ(joints.size(), 3u * 2u);  // 3 frequencies × the two end joints
   for (const auto& row : joints) {
     ASSERT_EQ(row.size(), 29u);

@@ -6,6 +6,7 @@
 
 #include "io/wamit_drift_reader.hpp"
 #include "io/wamit_reader.hpp"
+#include "run_binary.hpp"
 #include "mesher/errors.hpp"
 
 #include <gtest/gtest.h>
@@ -761,20 +762,6 @@ TEST(NetCdf, TethysSolveWritesNameNcAgreeingWithItsWamitFiles) {
   fs::remove_all(dir);
 }
 
-std::vector<std::vector<std::string>> read_csv(const fs::path& file) {
-  std::ifstream in(file);
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    std::vector<std::string> row;
-    std::stringstream cells(line);
-    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(cell);
-    rows.push_back(row);
-  }
-  return rows;
-}
-
 /// `key value` lines that a script printed.
 std::map<std::string, std::string> printed_values(const std::string& output) {
   std::map<std::string, std::string> printed;
@@ -868,7 +855,7 @@ TEST(NetCdf, TethysSolveModelWritesTheMemberCoefficientsOfItsCsvs) {
   const std::vector<double> a_m = nc.doubles("member_added_mass"), b_m = nc.doubles("member_radiation_damping");
   std::size_t count = 0;
   for (const auto& [csv, values] : {std::pair{"members_A.csv", &a_m}, std::pair{"members_B.csv", &b_m}}) {
-    for (const auto& row : read_csv(out / csv)) {
+    for (const auto& row : tethys::testing::read_csv(out / csv)) {
       ASSERT_EQ(row.size(), 5u);
       const std::size_t i = std::stoul(row[2]) - 1, j = std::stoul(row[3]) - 1;
       expect_printed((*values)[((omega_index(row[0]) * nm + member_index(row[1])) * 6 + j) * 6 + i], row[4],
@@ -880,7 +867,7 @@ TEST(NetCdf, TethysSolveModelWritesTheMemberCoefficientsOfItsCsvs) {
   // members_X.csv: omega,heading_deg,member,i,re,im → conjugated in the file.
   const std::vector<double> x_m = nc.doubles("member_excitation_force");
   const std::size_t x_im = 2 * nh * nm * 6;
-  for (const auto& row : read_csv(out / "members_X.csv")) {
+  for (const auto& row : tethys::testing::read_csv(out / "members_X.csv")) {
     const std::size_t at =
         ((omega_index(row[0]) * nh + heading_index(row[1])) * nm + member_index(row[2])) * 6 + std::stoul(row[3]) - 1;
     expect_printed(x_m[at], row[4], "Re X " + row[0] + " " + row[1] + " " + row[2] + " " + row[3]);
@@ -894,7 +881,7 @@ TEST(NetCdf, TethysSolveModelWritesTheMemberCoefficientsOfItsCsvs) {
   const std::vector<double> volume = nc.doubles("segment_displaced_volume");
   const std::size_t cm_im = 2 * nh * nm * ns * 3;
   count = 0;
-  for (const auto& row : read_csv(out / "members_morison.csv")) {
+  for (const auto& row : tethys::testing::read_csv(out / "members_morison.csv")) {
     ASSERT_EQ(row.size(), 33u);
     const std::size_t k = omega_index(row[0]), h = heading_index(row[1]), s = std::stoul(row[3]);
     const std::size_t g = member_index(row[2]) * ns + s;
@@ -923,7 +910,7 @@ TEST(NetCdf, TethysSolveModelWritesTheMemberCoefficientsOfItsCsvs) {
   const std::vector<double> mcx = nc.doubles("moment_correction_excitation");
   const std::vector<double> point = nc.doubles("moment_correction_point");
   count = 0;
-  for (const auto& row : read_csv(out / "moment_corrections.csv")) {
+  for (const auto& row : tethys::testing::read_csv(out / "moment_corrections.csv")) {
     ASSERT_EQ(row.size(), 14u);
     const std::size_t k = omega_index(row[0]), g = member_index(row[1]) * ns + std::stoul(row[2]);
     const std::string where = row[0] + " member " + row[1] + " segment " + row[2] + " " + row[6] + " " + row[7];

@@ -107,4 +107,20 @@ inline std::string file_bytes(const std::filesystem::path& path) {
   return text.str();
 }
 
+/// The data rows of a CSV file with one header line, each split at commas (no quoting: the
+/// project's own CSV files).
+inline std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<std::string> row;
+    std::stringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(cell);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
 }  // namespace tethys::testing
