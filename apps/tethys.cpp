@@ -278,9 +278,11 @@ int solve_mesh(const SolveOptions& options, const PanelMesh& mesh, const bem::En
     // Only now that every input and the output directory are known good, so that bad input gives
     // exactly one line on standard error.
     const int order = solver.symmetry_order();
+    const int workers = solver.frequency_workers(options.omega.size() - done);
     say("mesh " + name + ": " + std::to_string(n) + " panels" +
         (order > 1 ? ", " + std::to_string(order) + " symmetric systems of " + std::to_string(n / order) + " unknowns" : std::string()) +
-        ", " + bytes(static_cast<double>(bem::BemSolver::required_memory(n, order))) + " of matrices");
+        ", " + bytes(static_cast<double>(bem::BemSolver::required_memory(n, order, workers))) + " of matrices" +
+        (workers > 1 ? " (" + std::to_string(workers) + " frequencies at a time)" : std::string()));
     say("solving " + counted(options.omega.size(), "frequency", "frequencies") + " x " +
         counted(options.heading_deg.size(), "heading", "headings") + ", depth " +
         (environment.infinite_depth() ? std::string("inf") : general(environment.depth) + " m") +
@@ -302,8 +304,14 @@ int solve_mesh(const SolveOptions& options, const PanelMesh& mesh, const bem::En
       say("note: --vtp-omega: omega = " + general(options.omega[*vtp_index]) +
           " rad/s was solved by the earlier run; its panel pressures are not kept, so no " + name + "_pressure.vtp");
     }
-    for (std::size_t k = done; k < options.omega.size(); ++k) {
-      bem::FrequencyResult result = solver.solve(options.omega[k], options.heading_deg);
+    // Every hook runs here, on this thread, in frequency order, as each result arrives; with
+    // frequencies in parallel the next ones are being solved meanwhile (BemSolver::solve_each).
+    // The hooks only read the solver's frequency-independent data (field_points is const), so a
+    // result from any worker's matrices serves them.
+    const std::vector<double> remaining(options.omega.begin() + static_cast<std::ptrdiff_t>(done), options.omega.end());
+    bool stopped = false;
+    solver.solve_each(remaining, options.heading_deg, [&](std::size_t index, bem::FrequencyResult&& result) {
+      const std::size_t k = done + index;
       writer.write(result);
       second_order.at_frequency(result, solver, writer);
       const bem::HealthReport report = bem::check_health(result, mesh, environment, solver_options.reference_point, limits);
@@ -331,9 +339,12 @@ int solve_mesh(const SolveOptions& options, const PanelMesh& mesh, const bem::En
         bar.interrupt();
         say("TETHYS_STOP_AFTER=" + std::to_string(*stop) + " (a test hook): stopped after " +
             counted(*stop, "frequency", "frequencies") + "; the run is incomplete (--resume continues it)");
-        return exit_stopped;
+        stopped = true;
+        return false;
       }
-    }
+      return true;
+    });
+    if (stopped) return exit_stopped;
     progress = nullptr;
     say(second_order.describe());
     if (const auto damping = second_order.finish(database.frequencies, out, name)) say("wrote " + damping->string());

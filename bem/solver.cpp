@@ -24,17 +24,26 @@
 #include <lapacke.h>
 #include <omp.h>
 
+#include <algorithm>
+#include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <complex>
-#include <numbers>
-#include <sstream>
-#include <unordered_map>
-#include <array>
+#include <condition_variable>
+#include <exception>
 #include <fstream>
+#include <limits>
+#include <mutex>
+#include <numbers>
+#include <optional>
+#include <sstream>
+#include <thread>
+#include <unordered_map>
 
 // OpenBLAS's own thread count (the LU); declared here to avoid including its cblas.h.
 extern "C" void openblas_set_num_threads(int num_threads);
+extern "C" int openblas_get_num_threads(void);
 // BLAS C = alpha op(A) op(B) + beta C, complex double (Fortran interface, column major).
 extern "C" void zgemm_(const char* transa, const char* transb, const int* m, const int* n, const int* k, const void* alpha,
                        const void* a, const int* lda, const void* b, const int* ldb, const void* beta, void* c, const int* ldc);
@@ -49,25 +58,35 @@ using cdouble = std::complex<double>;
 // diameters of the panel's free-surface image (log singularity of the wave part at r' = 0), else 1.
 constexpr double near_image_diameters = 3.0;
 
-// Refuses a solve whose matrices would not fit in the memory this machine has available.
-void check_memory(std::size_t bytes) {
+// The memory this machine has available [bytes] (MemAvailable), +inf where /proc/meminfo is not.
+double available_memory() {
   std::ifstream meminfo("/proc/meminfo");
   std::string key;
   long long kb = 0;
   while (meminfo >> key >> kb) {
-    if (key == "MemAvailable:") {
-      const double available = 1024.0 * static_cast<double>(kb);
-      if (static_cast<double>(bytes) > 0.9 * available) {
-        std::ostringstream msg;
-        msg << "the solve needs " << bytes / (1024.0 * 1024 * 1024) << " GiB for its matrices but only "
-            << available / (1024.0 * 1024 * 1024) << " GiB are available: use fewer panels or symmetry planes";
-        throw InputError(msg.str());
-      }
-      return;
-    }
+    if (key == "MemAvailable:") return 1024.0 * static_cast<double>(kb);
     meminfo.ignore(256, '\n');
   }
+  return std::numeric_limits<double>::infinity();
 }
+
+// A solve may use 90% of the available memory for its matrices (the rest: right-hand sides,
+// results, the other stages).
+bool fits_in_memory(std::size_t bytes) { return static_cast<double>(bytes) <= 0.9 * available_memory(); }
+
+// Refuses a solve whose matrices would not fit in the memory this machine has available.
+void check_memory(std::size_t bytes) {
+  if (fits_in_memory(bytes)) return;
+  const double available = available_memory();
+  std::ostringstream msg;
+  msg << "the solve needs " << bytes / (1024.0 * 1024 * 1024) << " GiB for its matrices but only "
+      << available / (1024.0 * 1024 * 1024) << " GiB are available: use fewer panels or symmetry planes";
+  throw InputError(msg.str());
+}
+
+// Frequencies in parallel pay up to this many unknowns per system (base hull panels). Measured on
+// this 2-core machine (docs/bem.md, "Threads"); provisional until measured.
+constexpr std::size_t max_frequency_parallel_panels = 2048;
 
 // Planes of symmetry split the problem (the reflection-group decomposition used by WAMIT for
 // ISX/ISY, WAMIT User Manual §3.4): with the reflection group {I, Mx, My, MxMy} of order n, a field on
@@ -174,6 +193,34 @@ void match_lid_points(const std::vector<Vec3>& points, const SymmetryGroup& g, d
 
 }  // namespace
 
+namespace {
+
+// The work matrices of one frequency in flight: per parity the left-hand side (overwritten by its
+// LU or QR factors), the single layer S and the LU's pivots, rows × base panels, allocated once.
+struct Workspace {
+  std::vector<Eigen::MatrixXcd> lhs, source;
+  std::vector<std::vector<lapack_int>> pivots;
+  Workspace(int parities, std::size_t rows, std::size_t nb)
+      : lhs(parities, Eigen::MatrixXcd(rows, nb)), source(parities, Eigen::MatrixXcd(rows, nb)),
+        pivots(parities, std::vector<lapack_int>(nb)) {}
+};
+
+// Sets OpenBLAS's thread count for a scope and puts the earlier one back.
+class BlasThreads final {
+ public:
+  explicit BlasThreads(int threads) : earlier_(openblas_get_num_threads()) { openblas_set_num_threads(threads); }
+  ~BlasThreads() { openblas_set_num_threads(earlier_); }
+  BlasThreads(const BlasThreads&) = delete;
+  BlasThreads& operator=(const BlasThreads&) = delete;
+
+ private:
+  int earlier_;
+};
+
+}  // namespace
+
+std::size_t frequency_parallel_max_panels() { return max_frequency_parallel_panels; }
+
 struct BemSolver::Impl {
   PanelMesh mesh;
   Environment env;
@@ -191,8 +238,14 @@ struct BemSolver::Impl {
   std::vector<std::vector<QuadraturePoint>> force_points;  // 2×2 per panel (incident-wave integrals)
   Eigen::Matrix<double, Eigen::Dynamic, 6> normals;        // generalised normals n_j, N × 6
   std::unique_ptr<InfluenceMatrices> influence;            // Rankine parts (once) + wave assembly
-  std::vector<Eigen::MatrixXcd> lhs, source;               // per parity, rows × nb, allocated once
-  std::vector<std::vector<lapack_int>> pivots;
+  std::vector<Workspace> workspaces;                       // [0] for solve(), one per worker thread
+
+  // One frequency in workspace `w`: reads nothing else that changes, so workers share the rest.
+  [[nodiscard]] FrequencyResult solve(Workspace& w, double omega, const std::vector<double>& heading_deg) const;
+  // Bytes of `count` workspaces and the shared Rankine parts (lid rows counted).
+  [[nodiscard]] std::size_t matrix_bytes(int count) const {
+    return BemSolver::required_memory(n, group.order, count) * rows / nb;
+  }
 };
 
 BemSolver::BemSolver(const PanelMesh& mesh, const Environment& environment, const SolverOptions& options)
@@ -261,18 +314,16 @@ BemSolver::BemSolver(const PanelMesh& mesh, const Environment& environment, cons
     s.extent.max_horizontal_distance = (hi - lo).norm();
     s.extent.min_z = zmin;
   }
-  check_memory(required_memory(s.n, s.group.order) * s.rows / s.nb);
+  check_memory(s.matrix_bytes(1));
   s.influence = std::make_unique<InfluenceMatrices>(hull, s.group, s.collocation, s.edges, s.surface_image, s.seabed_image,
                                                     options.wave_quadrature);
-  s.lhs.assign(s.group.order, Eigen::MatrixXcd(s.rows, s.nb));
-  s.source.assign(s.group.order, Eigen::MatrixXcd(s.rows, s.nb));
-  s.pivots.assign(s.group.order, std::vector<lapack_int>(s.nb));
+  s.workspaces.emplace_back(s.group.order, s.rows, s.nb);
 }
 
-std::size_t BemSolver::required_memory(std::size_t panels, int symmetry_order) {
-  // Per parity two complex nb × nb matrices; the Rankine rows are two real nb × N.
+std::size_t BemSolver::required_memory(std::size_t panels, int symmetry_order, int workspaces) {
+  // Per workspace and parity two complex nb × nb matrices; the Rankine rows are two real nb × N.
   const double nb = static_cast<double>(panels) / symmetry_order;
-  return static_cast<std::size_t>(symmetry_order * 2 * 16 * nb * nb + 2 * 8 * nb * panels);
+  return static_cast<std::size_t>(workspaces * symmetry_order * 2 * 16 * nb * nb + 2 * 8 * nb * panels);
 }
 
 int BemSolver::symmetry_order() const { return impl_->group.order; }
@@ -282,7 +333,11 @@ BemSolver::~BemSolver() = default;
 const Hydrostatics& BemSolver::hydrostatics() const { return impl_->hydro; }
 
 FrequencyResult BemSolver::solve(double omega, const std::vector<double>& heading_deg) {
-  Impl& s = *impl_;
+  return impl_->solve(impl_->workspaces.front(), omega, heading_deg);
+}
+
+FrequencyResult BemSolver::Impl::solve(Workspace& w, double omega, const std::vector<double>& heading_deg) const {
+  const Impl& s = *this;
   if (!(omega > 0) || !std::isfinite(omega)) {
     std::ostringstream msg;
     msg << "wave frequency must be positive and finite, got omega = " << omega << " rad/s";
@@ -293,7 +348,7 @@ FrequencyResult BemSolver::solve(double omega, const std::vector<double>& headin
   const std::unique_ptr<WaveGreenFunction> green =
       s.env.infinite_depth() ? make_deep_water_green(K) : make_finite_depth_green(K, s.env.depth, s.extent);
   const double k = green->wavenumber();
-  s.influence->assemble(*green, s.lhs, s.source);
+  s.influence->assemble(*green, w.lhs, w.source);
   const auto t_assembled = std::chrono::steady_clock::now();
   double lu_seconds = 0;
 
@@ -332,23 +387,31 @@ FrequencyResult BemSolver::solve(double omega, const std::vector<double>& headin
     {
       const int gm = static_cast<int>(s.rows), gn = static_cast<int>(m), gk = static_cast<int>(nb);
       const cdouble alpha(-1, 0), beta(0, 0);
-      zgemm_("N", "N", &gm, &gn, &gk, &alpha, s.source[par].data(), &gm, sigma_p.data(), &gk, &beta, phi_p.data(), &gm);
+      zgemm_("N", "N", &gm, &gn, &gk, &alpha, w.source[par].data(), &gm, sigma_p.data(), &gk, &beta, phi_p.data(), &gm);
     }
     const auto t_lu = std::chrono::steady_clock::now();
+    // LAPACKE's _work variants: the plain ones first scan the whole matrix for NaN (~1% of a
+    // frequency at 2,048 panels); the assembly cannot produce one from a checked mesh.
     const lapack_int rows = static_cast<lapack_int>(s.rows);
+    auto* a = reinterpret_cast<lapack_complex_double*>(w.lhs[par].data());
+    auto* b = reinterpret_cast<lapack_complex_double*>(phi_p.data());
     if (s.rows == s.nb) {
-      lapack_int info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, nb, nb, reinterpret_cast<lapack_complex_double*>(s.lhs[par].data()),
-                                       nb, s.pivots[par].data());
+      lapack_int info = LAPACKE_zgetrf_work(LAPACK_COL_MAJOR, nb, nb, a, nb, w.pivots[par].data());
       if (info != 0) throw std::runtime_error("BEM influence matrix is singular at omega = " + std::to_string(omega));
-      info = LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', nb, static_cast<lapack_int>(m),
-                            reinterpret_cast<const lapack_complex_double*>(s.lhs[par].data()), nb, s.pivots[par].data(),
-                            reinterpret_cast<lapack_complex_double*>(phi_p.data()), nb);
+      info = LAPACKE_zgetrs_work(LAPACK_COL_MAJOR, 'N', nb, static_cast<lapack_int>(m), a, nb, w.pivots[par].data(), b, nb);
       if (info != 0) throw std::runtime_error("LU back-substitution failed");
     } else {
-      // Body and lid equations together, least squares by Householder QR (LAPACK zgels).
-      const lapack_int info = LAPACKE_zgels(LAPACK_COL_MAJOR, 'N', rows, nb, static_cast<lapack_int>(m),
-                                            reinterpret_cast<lapack_complex_double*>(s.lhs[par].data()), rows,
-                                            reinterpret_cast<lapack_complex_double*>(phi_p.data()), rows);
+      // Body and lid equations together, least squares by Householder QR (LAPACK zgels; a
+      // workspace query first, lwork = -1).
+      cdouble size_query;
+      lapack_int info = LAPACKE_zgels_work(LAPACK_COL_MAJOR, 'N', rows, nb, static_cast<lapack_int>(m), a, rows, b, rows,
+                                           reinterpret_cast<lapack_complex_double*>(&size_query), -1);
+      if (info == 0) {
+        const lapack_int lwork = std::max<lapack_int>(1, static_cast<lapack_int>(size_query.real()));
+        std::vector<cdouble> work(static_cast<std::size_t>(lwork));
+        info = LAPACKE_zgels_work(LAPACK_COL_MAJOR, 'N', rows, nb, static_cast<lapack_int>(m), a, rows, b, rows,
+                                  reinterpret_cast<lapack_complex_double*>(work.data()), lwork);
+      }
       if (info != 0) throw std::runtime_error("least-squares solve with the lid failed at omega = " + std::to_string(omega));
     }
     lu_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_lu).count();
@@ -405,6 +468,94 @@ FrequencyResult BemSolver::solve(double omega, const std::vector<double>& headin
   out.factorisation_seconds = lu_seconds;
   out.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return out;
+}
+
+int BemSolver::frequency_workers(std::size_t frequencies) const {
+  const Impl& s = *impl_;
+  const int threads = s.options.threads > 0 ? s.options.threads : omp_get_max_threads();
+  const int workers = static_cast<int>(std::clamp<std::size_t>(frequencies, 1, static_cast<std::size_t>(std::max(threads, 1))));
+  switch (s.options.parallel) {
+    case ParallelScheme::rows:
+      return 1;
+    case ParallelScheme::frequencies:
+      return workers;
+    case ParallelScheme::automatic:
+      break;
+  }
+  if (workers < 2 || s.nb > max_frequency_parallel_panels) return 1;
+  return fits_in_memory(s.matrix_bytes(workers)) ? workers : 1;
+}
+
+void BemSolver::solve_each(const std::vector<double>& omega, const std::vector<double>& heading_deg, const ResultSink& deliver) {
+  Impl& s = *impl_;
+  const std::size_t count = omega.size();
+  const int workers = frequency_workers(count);
+  if (workers < 2) {
+    for (std::size_t k = 0; k < count; ++k) {
+      if (!deliver(k, solve(omega[k], heading_deg))) return;
+    }
+    return;
+  }
+  if (static_cast<int>(s.workspaces.size()) < workers) {
+    check_memory(s.matrix_bytes(workers));
+    while (static_cast<int>(s.workspaces.size()) < workers) s.workspaces.emplace_back(s.group.order, s.rows, s.nb);
+  }
+  // The deep-water tables are built on first use with all threads; not inside a worker.
+  if (s.env.infinite_depth()) (void)make_deep_water_green(omega.front() * omega.front() / s.env.g);
+
+  // Each frequency's outcome waits in its slot until the earlier ones are delivered.
+  struct Slot {
+    std::optional<FrequencyResult> result;
+    std::exception_ptr error;
+    [[nodiscard]] bool done() const { return result.has_value() || error != nullptr; }
+  };
+  std::vector<Slot> slots(count);
+  std::mutex mutex;
+  std::condition_variable finished;
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  const BlasThreads single_blas(1);  // the LU single-threaded in every worker: the bits of 1 thread
+  std::exception_ptr failure;
+  {
+    std::vector<std::jthread> pool;
+    for (int t = 0; t < workers; ++t) {
+      pool.emplace_back([&, t] {
+        // This thread's OpenMP regions (the tile loop, finite-depth tables) run on it alone, with
+        // the same arithmetic per entry as on any thread count.
+        omp_set_num_threads(1);
+        for (std::size_t k = next++; k < count && !stop; k = next++) {
+          Slot outcome;
+          try {
+            outcome.result = s.solve(s.workspaces[static_cast<std::size_t>(t)], omega[k], heading_deg);
+          } catch (...) {
+            outcome.error = std::current_exception();
+          }
+          {
+            const std::lock_guard lock(mutex);
+            slots[k] = std::move(outcome);
+          }
+          finished.notify_all();
+        }
+      });
+    }
+    for (std::size_t k = 0; k < count; ++k) {
+      Slot outcome;
+      {
+        std::unique_lock lock(mutex);
+        finished.wait(lock, [&] { return slots[k].done(); });
+        outcome = std::move(slots[k]);
+      }
+      try {
+        if (outcome.error) std::rethrow_exception(outcome.error);
+        if (!deliver(k, std::move(*outcome.result))) break;
+      } catch (...) {
+        failure = std::current_exception();
+        break;
+      }
+    }
+    stop = true;  // the workers finish the frequency they are on; the pool joins them here
+  }
+  if (failure) std::rethrow_exception(failure);
 }
 
 FieldPointResult BemSolver::field_points(const FrequencyResult& result, const std::vector<double>& heading_deg,
@@ -557,10 +708,11 @@ HydroDatabase solve_frequencies(const PanelMesh& mesh, const Environment& enviro
   db.reference_point = options.reference_point;
   db.heading_deg = heading_deg;
   db.hydrostatics = solver.hydrostatics();
-  for (double w : omega) {
-    db.frequencies.push_back(solver.solve(w, heading_deg));
+  solver.solve_each(omega, heading_deg, [&](std::size_t, FrequencyResult&& result) {
+    db.frequencies.push_back(std::move(result));
     if (on_frequency) on_frequency(db.frequencies.back());
-  }
+    return true;
+  });
   return db;
 }
 

@@ -8,12 +8,25 @@
 #include "mesher/panel_mesh.hpp"
 
 #include <array>
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
 
 namespace tethys::bem {
+
+/// How BemSolver::solve_each shares the threads out. Rows: one frequency at a time, the assembly's
+/// tiles and OpenBLAS's LU on all threads (pays for large meshes). Frequencies: each thread solves
+/// whole frequencies alone with its own work matrices (pays for small meshes, where the threaded LU
+/// and the tile loop scale poorly). Automatic: frequencies when there are several threads, more
+/// than one frequency, at most `frequency_parallel_max_panels` unknowns per system and room for the
+/// extra matrices; rows otherwise.
+enum class ParallelScheme { automatic, rows, frequencies };
+
+/// Automatic choice's limit on the unknowns per system (base hull panels); bem/solver.cpp says
+/// where the figure comes from.
+[[nodiscard]] std::size_t frequency_parallel_max_panels();
 
 /// Planes of geometric symmetry the solver may use: x = the plane x = 0 (WAMIT ISX), y = the
 /// plane y = 0 (WAMIT ISY).
@@ -37,6 +50,8 @@ struct SolverOptions {
   /// Near/far switch of the wave part's panel quadrature (in deep water the defaults hold A, B, X to 1e-4 of an
   /// all-pairs 4 × 4 rule; tests/wave_quadrature_test.cpp).
   WaveQuadrature wave_quadrature;
+  /// Rows or frequencies in parallel (solve_each only; solve() always runs rows in parallel).
+  ParallelScheme parallel{ParallelScheme::automatic};
 };
 
 /// Potentials and free-surface elevation at field points in the fluid, per unit wave amplitude
@@ -67,6 +82,22 @@ class BemSolver final {
   /// Solves at wave frequency omega [rad/s] (> 0) for the headings [deg].
   [[nodiscard]] FrequencyResult solve(double omega, const std::vector<double>& heading_deg);
 
+  /// Receives frequency `index` (into the omega list) and its result; returns false to stop.
+  using ResultSink = std::function<bool(std::size_t index, FrequencyResult&& result)>;
+  /// Solves omega[0], omega[1], ... [rad/s] for the headings [deg] and hands each result to
+  /// `deliver` in frequency order, on the calling thread, as soon as it and all earlier ones are
+  /// done (a caller that writes files there never loses a finished frequency to a later one).
+  /// With frequencies in parallel (frequency_workers() > 1) every worker thread has its own work
+  /// matrices and assembles and factorises single-threaded, sharing this solver's
+  /// frequency-independent data read-only: each result is bit-identical to solve() on 1 thread.
+  /// `deliver` may call the const members (field_points) meanwhile. An error at a frequency (its
+  /// exception) reaches the caller after the frequencies before it were delivered; an exception
+  /// from `deliver` stops the run and is rethrown after the workers finish their frequency.
+  void solve_each(const std::vector<double>& omega, const std::vector<double>& heading_deg, const ResultSink& deliver);
+  /// Frequencies solve_each would solve at a time for `frequencies` frequencies: 1 = rows in
+  /// parallel, else one worker thread (and set of work matrices) per frequency in flight.
+  [[nodiscard]] int frequency_workers(std::size_t frequencies) const;
+
   [[nodiscard]] const Hydrostatics& hydrostatics() const;
 
   /// Field-point potentials from a result of solve() at the same frequency and headings:
@@ -76,16 +107,18 @@ class BemSolver final {
                                               const std::vector<Vec3>& points) const;
   /// Number of symmetry operations used (1, 2 or 4).
   [[nodiscard]] int symmetry_order() const;
-  /// Bytes of matrices a solve of `panels` panels with `symmetry_order` operations allocates.
-  [[nodiscard]] static std::size_t required_memory(std::size_t panels, int symmetry_order);
+  /// Bytes of matrices a solve of `panels` panels with `symmetry_order` operations allocates, with
+  /// `workspaces` sets of work matrices (frequencies solved at a time; the Rankine parts are shared).
+  [[nodiscard]] static std::size_t required_memory(std::size_t panels, int symmetry_order, int workspaces = 1);
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 
-/// Solves every frequency in order; `on_frequency` is called as soon as each one is done (the
-/// writers use it to stream results so a long run never loses finished work).
+/// Solves every frequency (BemSolver::solve_each: frequencies in parallel where that pays);
+/// `on_frequency` is called in frequency order as soon as each one is done (the writers use it to
+/// stream results so a long run never loses finished work).
 [[nodiscard]] HydroDatabase solve_frequencies(const PanelMesh& mesh, const Environment& environment,
                                               const std::vector<double>& omega,
                                               const std::vector<double>& heading_deg,
