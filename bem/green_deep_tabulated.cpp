@@ -18,6 +18,8 @@
 #include "bem/green_function.hpp"
 #include "bem/special_functions.hpp"
 
+#include <immintrin.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -35,6 +37,7 @@ constexpr double rho_min = -9.3, rho_max = 0.75;                    // ln r rang
 constexpr int polar_nr = 503, polar_nu = 129;
 constexpr double rho_step = (rho_max - rho_min) / (polar_nr - 1);
 constexpr double u_step = 1.0 / (polar_nu - 1);
+constexpr std::size_t polar_size = static_cast<std::size_t>(polar_nr) * polar_nu;
 
 // (f, ∂f/∂X or r²∂f/∂X/X, e^{−Y}J0(X), e^{−Y}J1(X) or e^{−Y}J1(X)/X) at one node.
 typedef double Node __attribute__((vector_size(32)));
@@ -49,9 +52,12 @@ typedef double Node __attribute__((vector_size(32)));
 }
 
 struct Tables {
-  std::vector<Node> cart;   // cart_n × cart_n, X fastest
-  std::vector<Node> polar;  // polar_nr × polar_nu, u fastest
-  Tables() : cart(static_cast<std::size_t>(cart_n) * cart_n), polar(static_cast<std::size_t>(polar_nr) * polar_nu) {
+  // One allocation: the polar table (polar_nr × polar_nu, u fastest), then the Cartesian one
+  // (cart_n × cart_n, X fastest), so that a batch picks either by an offset alone.
+  std::vector<Node> nodes;
+  Node* polar;
+  Node* cart;
+  Tables() : nodes(polar_size + static_cast<std::size_t>(cart_n) * cart_n), polar(nodes.data()), cart(nodes.data() + polar_size) {
 #pragma omp parallel for schedule(dynamic, 4)
     for (int iy = 0; iy < cart_n; ++iy) {
       for (int ix = 0; ix < cart_n; ++ix) {
@@ -84,6 +90,8 @@ struct Tables {
       }
     }
   }
+  Tables(const Tables&) = delete;
+  Tables& operator=(const Tables&) = delete;
 };
 
 const Tables& tables() {
@@ -151,16 +159,111 @@ Values far_field(double X, double Y, double r) {
   const double r2 = X * X + Y * Y, r = std::sqrt(r2);
   if (r >= r_table) return far_field(X, Y, r);
   if (r >= r_polar) {
-    const Node n = interpolate(t.cart.data(), cart_n, cart_n, X * (1 / cart_step), Y * (1 / cart_step));
+    const Node n = interpolate(t.cart, cart_n, cart_n, X * (1 / cart_step), Y * (1 / cart_step));
     return {n[0], n[1], n[2], n[3]};
   }
   if (r >= r_exact) {
     const double inv_r = 1 / r;
-    const Node n = interpolate(t.polar.data(), polar_nu, polar_nr, Y * inv_r * (1 / u_step), (std::log(r) - rho_min) * (1 / rho_step));
+    const Node n = interpolate(t.polar, polar_nu, polar_nr, Y * inv_r * (1 / u_step), (std::log(r) - rho_min) * (1 / rho_step));
     return {n[0], n[1] * X * inv_r * inv_r, n[2], n[3] * X};
   }
   const DeepWaterIntegral d = deep_water_integral(X, Y);
   return {d.f, d.f_X, std::exp(-Y) * bessel_j0(X), std::exp(-Y) * bessel_j1(X)};
+}
+
+// The batch form, in stages over a chunk of points so that everything but the 16-node stencil
+// runs as SIMD loops across points (the per-point form above branches by region and calls a
+// scalar log, ~55 ns a point): (1) r and ln r — ln r by glibc's vector log (libmvec, 4 ulp) in
+// the AVX2 build; (2) the stencil's offset in the joint table and its weights, polar or
+// Cartesian by a select; (3) the stencil, 16 four-wide multiply-adds a point; (4) the polar
+// table's odd quantities back to ∂f/∂X and e^{−Y}J1; (5) the rare points outside both tables
+// (r < 1e-4, r >= 24) by the per-point form. The same nodes and weights as evaluate_node: the two
+// agree to the last bits of ln r.
+constexpr int chunk = 64;
+
+#pragma GCC push_options
+#pragma GCC target("avx2,fma")
+extern "C" __m256d _ZGVdN4v_log(__m256d);  // glibc libmvec (GLIBC_2.22)
+// ln of a chunk, four at a time (the chunk's tail padded with ones).
+[[gnu::noinline]] void log_chunk_avx2(const double* in, double* out) {
+  for (int k = 0; k < chunk; k += 4) _mm256_store_pd(out + k, _ZGVdN4v_log(_mm256_load_pd(in + k)));
+}
+#pragma GCC pop_options
+
+template <bool avx2>
+[[gnu::always_inline]] inline void integral_chunk(const Tables& t, int n, const double* X, const double* Y, double* f,
+                                                  double* f_X, double* ej0, double* ej1) {
+  alignas(32) double r[chunk], log_r[chunk], wu[4][chunk], wv[4][chunk];
+  alignas(32) double offset[chunk], stride[chunk];  // node index of the stencil's corner, row length
+#pragma omp simd
+  for (int k = 0; k < n; ++k) r[k] = std::sqrt(X[k] * X[k] + Y[k] * Y[k]);
+  for (int k = n; k < chunk; ++k) r[k] = 1.0;  // the vector log's tail
+  if constexpr (avx2) {
+    log_chunk_avx2(r, log_r);
+  } else {
+    for (int k = 0; k < n; ++k) log_r[k] = std::log(r[k]);
+  }
+#pragma omp simd
+  for (int k = 0; k < n; ++k) {
+    const bool polar = r[k] < r_polar;
+    const double u = polar ? Y[k] / r[k] * (1 / u_step) : X[k] * (1 / cart_step);
+    const double v = polar ? (log_r[k] - rho_min) * (1 / rho_step) : Y[k] * (1 / cart_step);
+    // In doubles throughout (a mixed double/int select keeps GCC 12 from vectorising the loop).
+    const double n_fast = polar ? polar_nu : cart_n, n_slow = polar ? polar_nr : cart_n;
+    // Clamped first: a point left to stage 5 may give NaN or ±inf here (a NaN compares false and
+    // takes the lower bound).
+    const double u_hi = n_fast - 3.0, v_hi = n_slow - 3.0;
+    const double iu = std::trunc(u < u_hi ? (u > 1.0 ? u : 1.0) : u_hi);
+    const double iv = std::trunc(v < v_hi ? (v > 1.0 ? v : 1.0) : v_hi);
+    // cubic_weights, written out (a local array in the loop keeps it scalar).
+    const double tu = u - iu, tv = v - iv;
+    wu[0][k] = -tu * (tu - 1) * (tu - 2) / 6, wu[1][k] = (tu + 1) * (tu - 1) * (tu - 2) / 2;
+    wu[2][k] = -(tu + 1) * tu * (tu - 2) / 2, wu[3][k] = (tu + 1) * tu * (tu - 1) / 6;
+    wv[0][k] = -tv * (tv - 1) * (tv - 2) / 6, wv[1][k] = (tv + 1) * (tv - 1) * (tv - 2) / 2;
+    wv[2][k] = -(tv + 1) * tv * (tv - 2) / 2, wv[3][k] = (tv + 1) * tv * (tv - 1) / 6;
+    offset[k] = (polar ? 0.0 : static_cast<double>(polar_size)) + (iv - 1) * n_fast + (iu - 1);
+    stride[k] = n_fast;
+  }
+  for (int k = 0; k < n; ++k) {
+    const Node* p = t.nodes.data() + static_cast<std::size_t>(offset[k]);
+    const std::size_t s = static_cast<std::size_t>(stride[k]);
+    Node out{0, 0, 0, 0};
+    for (int b = 0; b < 4; ++b) {
+      const Node* row = p + b * s;
+      out += wv[b][k] * (wu[0][k] * row[0] + wu[1][k] * row[1] + wu[2][k] * row[2] + wu[3][k] * row[3]);
+    }
+    f[k] = out[0], f_X[k] = out[1], ej0[k] = out[2], ej1[k] = out[3];
+  }
+#pragma omp simd
+  for (int k = 0; k < n; ++k) {
+    if (r[k] < r_polar) {
+      f_X[k] *= X[k] / (r[k] * r[k]);
+      ej1[k] *= X[k];
+    }
+  }
+  for (int k = 0; k < n; ++k) {
+    if (r[k] >= r_exact && r[k] < r_table) continue;
+    const Values v = evaluate_node(t, X[k], Y[k]);
+    f[k] = v.f, f_X[k] = v.fx, ej0[k] = v.ej0, ej1[k] = v.ej1;
+  }
+}
+
+[[gnu::target("avx2,fma")]] void integral_many_avx2(std::size_t count, const double* X, const double* Y, double* f,
+                                                    double* f_X, double* ej0, double* ej1) {
+  const Tables& t = tables();
+  for (std::size_t i = 0; i < count; i += chunk) {
+    const int n = static_cast<int>(std::min<std::size_t>(chunk, count - i));
+    integral_chunk<true>(t, n, X + i, Y + i, f + i, f_X + i, ej0 + i, ej1 + i);
+  }
+}
+
+void integral_many_baseline(std::size_t count, const double* X, const double* Y, double* f, double* f_X, double* ej0,
+                            double* ej1) {
+  const Tables& t = tables();
+  for (std::size_t i = 0; i < count; i += chunk) {
+    const int n = static_cast<int>(std::min<std::size_t>(chunk, count - i));
+    integral_chunk<false>(t, n, X + i, Y + i, f + i, f_X + i, ej0 + i, ej1 + i);
+  }
 }
 
 [[gnu::always_inline]] inline WavePart wave_part(const Tables& t, double K, double R, double z, double zeta) {
@@ -185,6 +288,26 @@ class TabulatedDeepWaterGreen final : public WaveGreenFunction {
   void evaluate_many(std::size_t count, const double* R, const double* z, const double* zeta, WavePart* out) const override {
     wave_part_many(K_, count, R, z, zeta, out);
   }
+  void evaluate_soa(std::size_t count, const double* R, const double* z, const double* zeta,
+                    double* const out[8]) const override {
+    constexpr double two_pi = 2 * pi;
+    const double K = K_, K2 = K_ * K_;
+    alignas(32) double X[chunk], Y[chunk], f[chunk], fx[chunk], ej0[chunk], ej1[chunk];
+    for (std::size_t i0 = 0; i0 < count; i0 += chunk) {
+      const int n = static_cast<int>(std::min<std::size_t>(chunk, count - i0));
+      for (int k = 0; k < n; ++k) X[k] = K * R[i0 + k], Y[k] = -K * (z[i0 + k] + zeta[i0 + k]);
+      deep_water_integral_many(static_cast<std::size_t>(n), X, Y, f, fx, ej0, ej1);
+      // deep_water_wave_part, across points (f_Y = −f − 1/r).
+      for (int k = 0; k < n; ++k) {
+        const std::size_t i = i0 + k;
+        const double fy = -f[k] - 1.0 / std::sqrt(X[k] * X[k] + Y[k] * Y[k]);
+        out[0][i] = 2 * K * f[k], out[1][i] = -two_pi * K * ej0[k];
+        out[2][i] = 2 * K2 * fx[k], out[3][i] = two_pi * K2 * ej1[k];
+        out[4][i] = out[6][i] = -2 * K2 * fy;
+        out[5][i] = out[7][i] = -two_pi * K2 * ej0[k];
+      }
+    }
+  }
   bool has_seabed_image() const override { return false; }
   bool deep_water() const override { return true; }
   double wavenumber() const override { return K_; }
@@ -198,6 +321,13 @@ class TabulatedDeepWaterGreen final : public WaveGreenFunction {
 DeepWaterIntegral deep_water_integral_fast(double X, double Y) {
   const Values n = evaluate_node(tables(), X, Y);
   return {n.f, n.fx, -n.f - 1.0 / std::sqrt(X * X + Y * Y)};
+}
+
+void deep_water_integral_many(std::size_t count, const double* X, const double* Y, double* f, double* f_X,
+                              double* decay_j0, double* decay_j1) {
+  static const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  if (avx2) integral_many_avx2(count, X, Y, f, f_X, decay_j0, decay_j1);
+  else integral_many_baseline(count, X, Y, f, f_X, decay_j0, decay_j1);
 }
 
 std::unique_ptr<WaveGreenFunction> make_deep_water_green(double K) {

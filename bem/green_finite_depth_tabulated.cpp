@@ -12,6 +12,7 @@
 #include "bem/special_functions.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -65,31 +66,75 @@ class TabulatedFiniteDepthGreen final : public WaveGreenFunction {
     const double Rmax = std::max(e.max_horizontal_distance, step) + 3 * step;
     v0_ = -D;
     R_limit_ = Rmax - step;
-    v_limit_ = -2 * D;
-    d_limit_ = D;
+    // The limits allow for round-off: a bottom panel's centroid at z = −D computes as −D(1 + 2e-16),
+    // and every pair of such panels fell to the exact kernel (~10 µs each) when the test was exact.
+    v_limit_ = -2 * D - 1e-9 * h;
+    d_limit_ = D + 1e-9 * h;
     // v = z + ζ in [−2D, 0]; d = z − ζ in [0, D] (B is even in d: three mirrored nodes below 0).
     // The stencils stay inside each grid (one-sided at its ends), so no node leaves the fluid.
     build(A_, Rmax, step, std::max(-2 * D - 3 * step, -2 * h), 0.0, true);
     build(B_, Rmax, step, -3 * step, D, false);
+    const double k = k0_;
+    exp_2kh_ = std::exp(-2 * k * h), exp_4kh_ = std::exp(-4 * k * h);
+    residue_ = (k + K) / (1 - exp_2kh_ + 2 * h * (k + K) * exp_2kh_);
+    bessel_step_ = step / 4;
+    bessel_.resize(static_cast<std::size_t>(std::ceil(Rmax / bessel_step_)) + 4);
+    for (std::size_t i = 0; i < bessel_.size(); ++i) {
+      const double x = k * bessel_step_ * static_cast<double>(i);
+      bessel_[i] = {bessel_j0(x), bessel_j1(x)};
+    }
   }
   [[nodiscard]] bool usable() const { return !A_.nodes.empty() && !B_.nodes.empty(); }
 
   WavePart evaluate(double R, double z, double zeta) const override {
-    const double v = z + zeta, d = z - zeta;
     // Outside the tabulated extent (a caller that asked beyond it): the exact kernel.
-    if (R > R_limit_ || v < v_limit_ || std::abs(d) > d_limit_) return exact_->evaluate(R, z, zeta);
+    if (!inside(R, z, zeta)) return exact_->evaluate(R, z, zeta);
+    return combine(R, z, zeta, deep_water_integral_fast(K_ * R, -K_ * (z + zeta)));
+  }
+  // The batch: the deep-water part by the deep table's batch form, the rest per point as above.
+  void evaluate_soa(std::size_t count, const double* R, const double* z, const double* zeta,
+                    double* const out[8]) const override {
+    constexpr std::size_t chunk = 64;
+    double X[chunk], Y[chunk], f[chunk], fx[chunk], ej0[chunk], ej1[chunk];
+    for (std::size_t i0 = 0; i0 < count; i0 += chunk) {
+      const std::size_t n = std::min(chunk, count - i0);
+      for (std::size_t k = 0; k < n; ++k) X[k] = K_ * R[i0 + k], Y[k] = -K_ * (z[i0 + k] + zeta[i0 + k]);
+      deep_water_integral_many(n, X, Y, f, fx, ej0, ej1);
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t i = i0 + k;
+        const WavePart w = inside(R[i], z[i], zeta[i])
+                               ? combine(R[i], z[i], zeta[i], {f[k], fx[k], -f[k] - 1.0 / std::sqrt(X[k] * X[k] + Y[k] * Y[k])})
+                               : exact_->evaluate(R[i], z[i], zeta[i]);
+        const double* g = reinterpret_cast<const double*>(&w);  // std::complex is (re, im)
+        for (int c = 0; c < 8; ++c) out[c][i] = g[c];
+      }
+    }
+  }
+  bool has_seabed_image() const override { return true; }
+  double wavenumber() const override { return k0_; }
+
+ private:
+  [[nodiscard]] bool inside(double R, double z, double zeta) const {
+    return R <= R_limit_ && z + zeta >= v_limit_ && std::abs(z - zeta) <= d_limit_;
+  }
+
+  // The wave part from the tables and the deep-water integral f at (K R, −K(z+ζ)).
+  [[nodiscard]] WavePart combine(double R, double z, double zeta, const DeepWaterIntegral& f) const {
+    const double v = z + zeta, d = z - zeta;
     const Node a = A_.at(R, v);
     const Node b = B_.at(R, std::abs(d));
     const double sd = d < 0 ? -1.0 : 1.0;  // B is even in d
-    const DeepWaterIntegral f = deep_water_integral_fast(K_ * R, -K_ * v);
     const double K2 = K_ * K_;
-    // Imaginary part −π c0 J0(k0 R), c0 the residue at k0 (bem/green_finite_depth.cpp).
-    const double k = k0_, hh = h_;
-    const double e1 = std::exp(k * (d - 2 * hh)), e2 = std::exp(-k * (d + 2 * hh));
-    const double e3 = std::exp(-k * (v + 4 * hh)), ev = std::exp(k * v), aa = std::exp(-2 * k * hh);
-    const double sres = (k + K_) / (1 - aa + 2 * hh * (k + K_) * aa);
-    const double c = sres * (ev + e1 + e2 + e3), cz = sres * k * (ev + e1 - e2 - e3), czeta = sres * k * (ev - e1 + e2 - e3);
-    const double j0 = bessel_j0(k * R), j1 = bessel_j1(k * R);
+    // Imaginary part −π c0 J0(k0 R), c0 the residue at k0 (bem/green_finite_depth.cpp), with
+    // e^{k(d−2h)} = e^{kd} e^{−2kh}, e^{−k(d+2h)} = e^{−2kh}/e^{kd}, e^{−k(v+4h)} = e^{−4kh}/e^{kv}:
+    // two exponentials a point instead of five.
+    const double k = k0_;
+    const double ev = std::exp(k * v), ed = std::exp(k * d);
+    const double e1 = ed * exp_2kh_, e2 = exp_2kh_ / ed, e3 = exp_4kh_ / ev;
+    const double c = residue_ * (ev + e1 + e2 + e3), cz = residue_ * k * (ev + e1 - e2 - e3),
+                 czeta = residue_ * k * (ev - e1 + e2 - e3);
+    double j0, j1;
+    bessel_table(R, j0, j1);
     WavePart w;
     w.value = {2 * K_ * f.f + a.q + b.q, -pi * c * j0};
     w.d_dR = {2 * K2 * f.f_X + a.q_R + b.q_R, pi * c * k * j1};
@@ -98,10 +143,18 @@ class TabulatedFiniteDepthGreen final : public WaveGreenFunction {
     w.d_dzeta = {-2 * K2 * f.f_Y + a.q_s - sd * b.q_s, -pi * czeta * j0};
     return w;
   }
-  bool has_seabed_image() const override { return true; }
-  double wavenumber() const override { return k0_; }
 
- private:
+  // J0(k0 R) and J1(k0 R) by cubic interpolation on a grid of step k0 ΔR <= 1/80 (error below
+  // 1e-9: (1/80)⁴ max|J⁗| / 40), instead of glibc's j0/j1 (~60 ns each) per point.
+  void bessel_table(double R, double& j0, double& j1) const {
+    const double u = R / bessel_step_;
+    const int i = std::clamp(static_cast<int>(u), 1, static_cast<int>(bessel_.size()) - 3);
+    double w[4];
+    cubic_weights(u - i, w);
+    j0 = j1 = 0;
+    for (int a = 0; a < 4; ++a) j0 += w[a] * bessel_[i - 1 + a][0], j1 += w[a] * bessel_[i - 1 + a][1];
+  }
+
   // The exact kernel's remainder Q = Re W − 2K f(KR, −Kv) and its derivatives at (R, z, ζ).
   Node remainder(double R, double z, double zeta, bool along_v) const {
     const WavePart w = exact_->evaluate(R, z, zeta);
@@ -146,6 +199,8 @@ class TabulatedFiniteDepthGreen final : public WaveGreenFunction {
   }
 
   double K_, h_, k0_, v0_{0}, R_limit_{0}, v_limit_{0}, d_limit_{0};
+  double exp_2kh_{0}, exp_4kh_{0}, residue_{0}, bessel_step_{1};
+  std::vector<std::array<double, 2>> bessel_;  // J0, J1 at k0 i ΔR
   std::unique_ptr<WaveGreenFunction> exact_;
   Grid A_, B_;
 };

@@ -35,6 +35,10 @@ class WaveGreenFunction {
   virtual void evaluate_many(std::size_t count, const double* R, const double* z, const double* zeta, WavePart* out) const {
     for (std::size_t i = 0; i < count; ++i) out[i] = evaluate(R[i], z[i], zeta[i]);
   }
+  /// The same in structure-of-arrays form, for the assembly's SIMD loops: out[c][i] for c = 0..7
+  /// the (re, im) parts of value, ∂/∂R, ∂/∂z and ∂/∂ζ at point i. The default transposes
+  /// evaluate_many; the deep-water table overrides it with its staged batch.
+  virtual void evaluate_soa(std::size_t count, const double* R, const double* z, const double* zeta, double* const out[8]) const;
   /// True when G has the sea-bed image term 1/r'' (finite depth).
   [[nodiscard]] virtual bool has_seabed_image() const = 0;
   /// Wavenumber k of the propagating mode [1/m] (ω² = g k tanh k h).
@@ -70,6 +74,12 @@ struct DeepWaterIntegral {
 /// The same from the process-wide tables (bem/green_deep_tabulated.cpp): about 1e-7 accurate and
 /// some 30 times faster; the first call builds the tables (~0.1 s on 2 cores).
 [[nodiscard]] DeepWaterIntegral deep_water_integral_fast(double X, double Y);
+
+/// deep_water_integral_fast for `count` points at once, structure of arrays, with e^{−Y}J0(X) and
+/// e^{−Y}J1(X) (∂f/∂Y = −f − 1/r is left to the caller): the form the assembly uses, several
+/// times faster per point than the single call.
+void deep_water_integral_many(std::size_t count, const double* X, const double* Y, double* f, double* f_X,
+                              double* decay_j0, double* decay_j1);
 
 /// Deep-water wave part at K = ω²/g [1/m]: the tabulated kernel the solver uses.
 [[nodiscard]] std::unique_ptr<WaveGreenFunction> make_deep_water_green(double K);

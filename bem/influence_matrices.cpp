@@ -52,84 +52,192 @@ struct PairBatch {
   double out[8][lane];  // s_a, d_a, s_b, d_b as (re, im)
 };
 
-// Adds the moment terms of one entry (the contraction of add_second_moment_terms, grouped by
-// derivative with G_RRR = −G_RZZ − c3 folded in; m holds M/2).
+// The moment terms of one entry (the contraction of add_second_moment_terms, grouped by
+// derivative with G_RRR = −G_RZZ − c3 folded in; m holds M/2), real and imaginary parts written
+// out so that the loop over entries vectorises (it does with -fno-trapping-math, bem/CMakeLists.txt,
+// and no std::fmax/fmin, which GCC 12 does not vectorise).
 struct Derivatives {
-  double RoR[2], ZZ[2], RZ[2], c3[2], RRZ[2], RZoR[2], RZZ[2], ZZZ[2];
+  double RoR, ZZ, RZ, c3, RRZ, RZoR, RZZ, ZZZ;
 };
 
-[[gnu::always_inline]] inline void moment_entry(const Derivatives& h, double ex, double ey, double mxx, double mxy, double myy,
-                                                double mxz, double myz, double mzz, double nx, double ny, double nz,
-                                                double* s, double* d) {
+struct MomentWeights {
+  double s_RoR, s_ZZ, s_RZ;                       // single layer
+  double d_c3, d_RRZ, d_RZoR, d_RZZ, d_ZZZ;       // double layer
+};
+
+[[gnu::always_inline]] inline MomentWeights moment_weights(double ex, double ey, double mxx, double mxy, double myy,
+                                                            double mxz, double myz, double mzz, double nx, double ny,
+                                                            double nz) {
   const double Mex = mxx * ex + mxy * ey, Mey = mxy * ex + myy * ey;
   const double m_ee = ex * Mex + ey * Mey, tr = mxx + myy, m_e = mxz * ex + myz * ey;
   const double n_e = nx * ex + ny * ey, q = nx * Mex + ny * Mey, m_n = mxz * nx + myz * ny;
-  const double s1 = tr - 2 * m_ee, s2 = mzz - m_ee, s3 = 2 * m_e;
   const double a1 = m_ee * n_e;
-  const double c_c3 = 2 * q - 3 * n_e * m_ee + n_e * tr - a1;
-  const double c_RRZ = 2 * m_e * n_e + nz * m_ee;
-  const double c_RZoR = 2 * (m_n - m_e * n_e) + nz * (tr - m_ee);
-  const double c_RZZ = mzz * n_e + 2 * nz * m_e - a1;
-  const double c_ZZZ = nz * mzz;
-  for (int c = 0; c < 2; ++c) {
-    s[c] += h.RoR[c] * s1 + h.ZZ[c] * s2 + h.RZ[c] * s3;
-    d[c] += h.c3[c] * c_c3 + h.RRZ[c] * c_RRZ + h.RZoR[c] * c_RZoR + h.RZZ[c] * c_RZZ + h.ZZZ[c] * c_ZZZ;
-  }
+  MomentWeights w;
+  w.s_RoR = tr - 2 * m_ee, w.s_ZZ = mzz - m_ee, w.s_RZ = 2 * m_e;
+  w.d_c3 = 2 * q - 3 * n_e * m_ee + n_e * tr - a1;
+  w.d_RRZ = 2 * m_e * n_e + nz * m_ee;
+  w.d_RZoR = 2 * (m_n - m_e * n_e) + nz * (tr - m_ee);
+  w.d_RZZ = mzz * n_e + 2 * nz * m_e - a1;
+  w.d_ZZZ = nz * mzz;
+  return w;
 }
 
-template <bool moments>
-[[gnu::always_inline]] inline void pair_entries_loop(int count, double K, PairBatch& B) {
+[[gnu::always_inline]] inline double moment_source(const MomentWeights& w, const Derivatives& h) {
+  return h.RoR * w.s_RoR + h.ZZ * w.s_ZZ + h.RZ * w.s_RZ;
+}
+[[gnu::always_inline]] inline double moment_dipole(const MomentWeights& w, const Derivatives& h) {
+  return h.c3 * w.d_c3 + h.RRZ * w.d_RRZ + h.RZoR * w.d_RZoR + h.RZZ * w.d_RZZ + h.ZZZ * w.d_ZZZ;
+}
+
+// The derivatives of deep_wave_derivatives (far_moment_correction.hpp) for one part (re or im) of
+// G: gR = ∂G/∂R, gZ = ∂G/∂Z; the 1/ρ terms (real only) enter with scale `real` = 1 or 0.
+[[gnu::always_inline]] inline Derivatives wave_derivatives(double K, double gR, double gZ, double inv_R, bool axis, double real,
+                                                          double sZ, double sRR, double sRZ, double sZZ, double R_i3,
+                                                          double i3, double inv_R_c3) {
   const double K2 = 2 * K;
+  Derivatives h;
+  h.ZZ = K * gZ + real * K2 * sZ;
+  h.RoR = axis ? -0.5 * h.ZZ : gR * inv_R;
+  const double RR = -h.ZZ - h.RoR;
+  h.RZ = K * gR - real * K2 * R_i3;
+  h.RZoR = K * h.RoR - real * K2 * i3;
+  h.c3 = (RR - h.RoR) * inv_R_c3;
+  h.RZZ = K * h.RZ + real * K2 * sRZ;
+  h.ZZZ = K * h.ZZ + real * K2 * sZZ;
+  h.RRZ = K * RR + real * K2 * sRR;
+  return h;
+}
+
+// The transposed entries of a tile, [row of the tile's columns][column], 128 kB.
+struct TransposedTile {
+  std::complex<double> source[tile][tile], dipole[tile][tile];
+};
+
+// The two sides of a batch entry: field point minus panel centroid (dx, dy) and the panel's
+// normal, area and halved second moments at entry k. SideArrays reads the batch's copies (any
+// symmetry); ColumnPanel and RowPanels read the mesh's own arrays without a copy when there is
+// no symmetry plane: entry k of column bj is (field point i0 + k, panel bj) on side a and (field
+// point bj, panel i0 + k) on side b, one broadcast and one contiguous slice.
+struct SideArrays {
+  const EntrySide& e;
+  [[gnu::always_inline]] double dx(int k) const { return e.dx[k]; }
+  [[gnu::always_inline]] double dy(int k) const { return e.dy[k]; }
+  [[gnu::always_inline]] double nx(int k) const { return e.nx[k]; }
+  [[gnu::always_inline]] double ny(int k) const { return e.ny[k]; }
+  [[gnu::always_inline]] double nz(int k) const { return e.nz[k]; }
+  [[gnu::always_inline]] double area(int k) const { return e.area[k]; }
+  [[gnu::always_inline]] double mxx(int k) const { return e.mxx[k]; }
+  [[gnu::always_inline]] double mxy(int k) const { return e.mxy[k]; }
+  [[gnu::always_inline]] double myy(int k) const { return e.myy[k]; }
+  [[gnu::always_inline]] double mxz(int k) const { return e.mxz[k]; }
+  [[gnu::always_inline]] double myz(int k) const { return e.myz[k]; }
+  [[gnu::always_inline]] double mzz(int k) const { return e.mzz[k]; }
+};
+
+// Per-panel arrays of the mesh (full-mesh index), the moments halved.
+struct PanelArrays {
+  const double *x, *y, *cx, *cy, *nx, *ny, *nz, *area, *mxx, *mxy, *myy, *mxz, *myz, *mzz;
+};
+
+struct ColumnPanel {  // panel j for every k, field points x[i0 + k]
+  const double *x, *y;
+  double cx, cy, nx_, ny_, nz_, area_, mxx_, mxy_, myy_, mxz_, myz_, mzz_;
+  ColumnPanel(const PanelArrays& p, int i0, int j)
+      : x(p.x + i0), y(p.y + i0), cx(p.cx[j]), cy(p.cy[j]), nx_(p.nx[j]), ny_(p.ny[j]), nz_(p.nz[j]), area_(p.area[j]),
+        mxx_(p.mxx[j]), mxy_(p.mxy[j]), myy_(p.myy[j]), mxz_(p.mxz[j]), myz_(p.myz[j]), mzz_(p.mzz[j]) {}
+  [[gnu::always_inline]] double dx(int k) const { return x[k] - cx; }
+  [[gnu::always_inline]] double dy(int k) const { return y[k] - cy; }
+  [[gnu::always_inline]] double nx(int) const { return nx_; }
+  [[gnu::always_inline]] double ny(int) const { return ny_; }
+  [[gnu::always_inline]] double nz(int) const { return nz_; }
+  [[gnu::always_inline]] double area(int) const { return area_; }
+  [[gnu::always_inline]] double mxx(int) const { return mxx_; }
+  [[gnu::always_inline]] double mxy(int) const { return mxy_; }
+  [[gnu::always_inline]] double myy(int) const { return myy_; }
+  [[gnu::always_inline]] double mxz(int) const { return mxz_; }
+  [[gnu::always_inline]] double myz(int) const { return myz_; }
+  [[gnu::always_inline]] double mzz(int) const { return mzz_; }
+};
+
+struct RowPanels {  // panels i0 + k, field point j for every k
+  double x, y;
+  PanelArrays p;  // offset by i0
+  RowPanels(const PanelArrays& a, int i0, int j)
+      : x(a.x[j]), y(a.y[j]),
+        p{nullptr, nullptr, a.cx + i0, a.cy + i0, a.nx + i0, a.ny + i0, a.nz + i0, a.area + i0,
+          a.mxx + i0, a.mxy + i0, a.myy + i0, a.mxz + i0, a.myz + i0, a.mzz + i0} {}
+  [[gnu::always_inline]] double dx(int k) const { return x - p.cx[k]; }
+  [[gnu::always_inline]] double dy(int k) const { return y - p.cy[k]; }
+  [[gnu::always_inline]] double nx(int k) const { return p.nx[k]; }
+  [[gnu::always_inline]] double ny(int k) const { return p.ny[k]; }
+  [[gnu::always_inline]] double nz(int k) const { return p.nz[k]; }
+  [[gnu::always_inline]] double area(int k) const { return p.area[k]; }
+  [[gnu::always_inline]] double mxx(int k) const { return p.mxx[k]; }
+  [[gnu::always_inline]] double mxy(int k) const { return p.mxy[k]; }
+  [[gnu::always_inline]] double myy(int k) const { return p.myy[k]; }
+  [[gnu::always_inline]] double mxz(int k) const { return p.mxz[k]; }
+  [[gnu::always_inline]] double myz(int k) const { return p.myz[k]; }
+  [[gnu::always_inline]] double mzz(int k) const { return p.mzz[k]; }
+};
+
+template <bool moments, class SideA, class SideB>
+[[gnu::always_inline]] inline void pair_entries_loop(int count, double K, const SideA& A, const SideB& Bs, PairBatch& B) {
 #pragma omp simd
   for (int k = 0; k < count; ++k) {
     const double Rk = B.R[k];
     // 1/R without a branch; on the axis dx = dy = 0 and ∂G/∂R = 0, so what it multiplies vanishes.
     const double inv_R = 1.0 / (Rk > 1e-300 ? Rk : 1e-300);
-    const double g[8] = {B.g[0][k], B.g[1][k], B.g[2][k], B.g[3][k], B.g[4][k], B.g[5][k], B.g[6][k], B.g[7][k]};
+    const double g0 = B.g[0][k], g1 = B.g[1][k], g2 = B.g[2][k], g3 = B.g[3][k];
+    const double g4 = B.g[4][k], g5 = B.g[5][k], g6 = B.g[6][k], g7 = B.g[7][k];
+    const double dxa = A.dx(k), dya = A.dy(k), dxb = Bs.dx(k), dyb = Bs.dy(k);
     // n·∇_ξ G with ∂R/∂ξ_h = −(x − ξ)_h / R.
-    const double ra = (B.a.nx[k] * B.a.dx[k] + B.a.ny[k] * B.a.dy[k]) * inv_R;
-    const double rb = (B.b.nx[k] * B.b.dx[k] + B.b.ny[k] * B.b.dy[k]) * inv_R;
-    const double Aa = B.a.area[k], Ab = B.b.area[k];
-    double sa[2] = {Aa * g[0], Aa * g[1]};
-    double da[2] = {Aa * (B.a.nz[k] * g[6] - ra * g[2]), Aa * (B.a.nz[k] * g[7] - ra * g[3])};
-    double sb[2] = {Ab * g[0], Ab * g[1]};
-    double db[2] = {Ab * (B.b.nz[k] * g[4] - rb * g[2]), Ab * (B.b.nz[k] * g[5] - rb * g[3])};
+    const double ra = (A.nx(k) * dxa + A.ny(k) * dya) * inv_R;
+    const double rb = (Bs.nx(k) * dxb + Bs.ny(k) * dyb) * inv_R;
+    const double Aa = A.area(k), Ab = Bs.area(k);
+    double sa_re = Aa * g0, sa_im = Aa * g1;
+    double da_re = Aa * (A.nz(k) * g6 - ra * g2), da_im = Aa * (A.nz(k) * g7 - ra * g3);
+    double sb_re = Ab * g0, sb_im = Ab * g1;
+    double db_re = Ab * (Bs.nz(k) * g4 - rb * g2), db_im = Ab * (Bs.nz(k) * g5 - rb * g3);
     if constexpr (moments) {
-      // The derivatives of deep_wave_derivatives (far_moment_correction.hpp), (re, im) parts.
       const double Z = B.Z[k];
       const double rho2 = Rk * Rk + Z * Z, inv_rho = 1.0 / std::sqrt(rho2), rho = rho2 * inv_rho;
       const double i2 = inv_rho * inv_rho, i3 = i2 * inv_rho, i5 = i3 * i2;
       const double sZ = -Z * i3, sRR = -i3 + 3 * Rk * Rk * i5, sRZ = 3 * Rk * Z * i5, sZZ = -i3 + 3 * Z * Z * i5;
       const bool axis = Rk <= 1e-6 * rho;
-      Derivatives h;
-      for (int c = 0; c < 2; ++c) {
-        const double sc = c == 0 ? 1.0 : 0.0;  // the 1/ρ terms are real
-        h.ZZ[c] = K * g[6 + c] + sc * K2 * sZ;
-        h.RoR[c] = axis ? -0.5 * h.ZZ[c] : g[2 + c] * inv_R;
-        const double RR = -h.ZZ[c] - h.RoR[c];
-        h.RZ[c] = K * g[2 + c] - sc * K2 * Rk * i3;
-        h.RZoR[c] = K * h.RoR[c] - sc * K2 * i3;
-        h.c3[c] = axis ? 0.0 : (RR - h.RoR[c]) * inv_R;
-        h.RZZ[c] = K * h.RZ[c] + sc * K2 * sRZ;
-        h.ZZZ[c] = K * h.ZZ[c] + sc * K2 * sZZ;
-        h.RRZ[c] = K * RR + sc * K2 * sRR;
-      }
+      const double inv_R_c3 = axis ? 0.0 : inv_R;  // c3 = 0 on the axis
+      // ∂G/∂Z = ∂G/∂ζ for the deep-water part (g6, g7).
+      const Derivatives hr = wave_derivatives(K, g2, g6, inv_R, axis, 1.0, sZ, sRR, sRZ, sZZ, Rk * i3, i3, inv_R_c3);
+      const Derivatives hi = wave_derivatives(K, g3, g7, inv_R, axis, 0.0, sZ, sRR, sRZ, sZZ, Rk * i3, i3, inv_R_c3);
       // e = (c − x)_h / R, from the field point to the centroid; any unit vector on the axis.
       const bool origin = !(Rk > 0);
-      moment_entry(h, origin ? 1.0 : -B.a.dx[k] * inv_R, -B.a.dy[k] * inv_R, B.a.mxx[k], B.a.mxy[k], B.a.myy[k], B.a.mxz[k],
-                   B.a.myz[k], B.a.mzz[k], B.a.nx[k], B.a.ny[k], B.a.nz[k], sa, da);
-      moment_entry(h, origin ? 1.0 : -B.b.dx[k] * inv_R, -B.b.dy[k] * inv_R, B.b.mxx[k], B.b.mxy[k], B.b.myy[k], B.b.mxz[k],
-                   B.b.myz[k], B.b.mzz[k], B.b.nx[k], B.b.ny[k], B.b.nz[k], sb, db);
+      const MomentWeights wa = moment_weights(origin ? 1.0 : -dxa * inv_R, -dya * inv_R, A.mxx(k), A.mxy(k), A.myy(k),
+                                              A.mxz(k), A.myz(k), A.mzz(k), A.nx(k), A.ny(k), A.nz(k));
+      const MomentWeights wb = moment_weights(origin ? 1.0 : -dxb * inv_R, -dyb * inv_R, Bs.mxx(k), Bs.mxy(k), Bs.myy(k),
+                                              Bs.mxz(k), Bs.myz(k), Bs.mzz(k), Bs.nx(k), Bs.ny(k), Bs.nz(k));
+      sa_re += moment_source(wa, hr), sa_im += moment_source(wa, hi);
+      da_re += moment_dipole(wa, hr), da_im += moment_dipole(wa, hi);
+      sb_re += moment_source(wb, hr), sb_im += moment_source(wb, hi);
+      db_re += moment_dipole(wb, hr), db_im += moment_dipole(wb, hi);
     }
-    B.out[0][k] = sa[0], B.out[1][k] = sa[1], B.out[2][k] = da[0], B.out[3][k] = da[1];
-    B.out[4][k] = sb[0], B.out[5][k] = sb[1], B.out[6][k] = db[0], B.out[7][k] = db[1];
+    B.out[0][k] = sa_re, B.out[1][k] = sa_im, B.out[2][k] = da_re, B.out[3][k] = da_im;
+    B.out[4][k] = sb_re, B.out[5][k] = sb_im, B.out[6][k] = db_re, B.out[7][k] = db_im;
   }
 }
 
 [[gnu::target_clones("arch=haswell", "default")]]
 void pair_entries(int count, double K, bool moments, PairBatch& batch) {
-  if (moments) pair_entries_loop<true>(count, K, batch);
-  else pair_entries_loop<false>(count, K, batch);
+  const SideArrays a{batch.a}, b{batch.b};
+  if (moments) pair_entries_loop<true>(count, K, a, b, batch);
+  else pair_entries_loop<false>(count, K, a, b, batch);
+}
+
+// Column bj of a tile without symmetry: R and Z from the mesh's arrays, then the entries.
+[[gnu::target_clones("arch=haswell", "default")]]
+void column_entries(int count, double K, bool moments, const PanelArrays& panels, int i0, int j, PairBatch& batch) {
+  const ColumnPanel a(panels, i0, j);
+  const RowPanels b(panels, i0, j);
+  if (moments) pair_entries_loop<true>(count, K, a, b, batch);
+  else pair_entries_loop<false>(count, K, a, b, batch);
 }
 
 }  // namespace
@@ -156,6 +264,7 @@ InfluenceMatrices::InfluenceMatrices(const PanelMesh& hull, const SymmetryGroup&
     PanelSecondMoments m = panel_second_moments(p);
     for (double* v : {&m.xx, &m.xy, &m.yy, &m.xz, &m.yz, &m.zz}) *v *= 0.5;  // the ½ of ½ M : ∇∇f
     moments_.push_back(m);
+    mxx_.push_back(m.xx), mxy_.push_back(m.xy), myy_.push_back(m.yy), mxz_.push_back(m.xz), myz_.push_back(m.yz), mzz_.push_back(m.zz);
   }
   near_.resize(rows_);
   for (int r = 0; r < rows_; ++r) {
@@ -243,9 +352,59 @@ void InfluenceMatrices::assemble(const WaveGreenFunction& green, std::vector<Eig
 void InfluenceMatrices::assemble_hull_tile(const WaveGreenFunction& green, int tile_i, int tile_j,
                                            std::vector<Eigen::MatrixXcd>& lhs, std::vector<Eigen::MatrixXcd>& source) const {
   switch (group_.order) {
-    case 1: return assemble_hull_tile<1>(green, tile_i, tile_j, lhs, source);
+    case 1: return assemble_column_tile(green, tile_i, tile_j, lhs[0], source[0]);
     case 2: return assemble_hull_tile<2>(green, tile_i, tile_j, lhs, source);
     default: return assemble_hull_tile<4>(green, tile_i, tile_j, lhs, source);
+  }
+}
+
+void InfluenceMatrices::assemble_column_tile(const WaveGreenFunction& green, int tile_i, int tile_j, Eigen::MatrixXcd& lhs,
+                                             Eigen::MatrixXcd& source) const {
+  const int i0 = tile_i * tile, i1 = std::min(nb_, i0 + tile);
+  const int j0 = tile_j * tile, j1 = std::min(nb_, j0 + tile);
+  thread_local PairBatch batch;
+  thread_local TransposedTile transposed;
+  double zs[tile];
+  const bool moments = far_second_moments_ && green.deep_water();
+  const double K = green.wavenumber();
+  // Order 1: base panel b is panel b and collocation point b its centroid.
+  const PanelArrays panels{x_.data(),   y_.data(),   cx_.data(),  cy_.data(),  nx_.data(),  ny_.data(),  nz_.data(),
+                           area_.data(), mxx_.data(), mxy_.data(), myy_.data(), mxz_.data(), myz_.data(), mzz_.data()};
+  double* const g_rows[8] = {batch.g[0], batch.g[1], batch.g[2], batch.g[3], batch.g[4], batch.g[5], batch.g[6], batch.g[7]};
+  const Eigen::MatrixXd &rs = rankine_source_[0], &rl = rankine_lhs_[0];
+  for (int bj = j0; bj < j1; ++bj) {
+    // Diagonal tiles: the upper triangle bi <= bj only (bi == bj is its own transpose).
+    const int count = (tile_i == tile_j ? bj + 1 : i1) - i0;
+    const double cx = cx_[bj], cy = cy_[bj], cz = cz_[bj];
+    for (int k = 0; k < count; ++k) {
+      const double dx = x_[i0 + k] - cx, dy = y_[i0 + k] - cy;
+      batch.R[k] = std::sqrt(dx * dx + dy * dy);
+      batch.Z[k] = z_[i0 + k] + cz;
+      zs[k] = cz;
+    }
+    green.evaluate_soa(static_cast<std::size_t>(count), batch.R, z_.data() + i0, zs, g_rows);
+    column_entries(count, K, moments, panels, i0, bj, batch);
+    // Entry (bi, bj) down column bj, contiguous; its transpose (bj, bi) into the tile buffer,
+    // written out below column by column (row bj directly would be a strided store per entry).
+    for (int k = 0; k < count; ++k) {
+      const int bi = i0 + k;
+      source(bi, bj) = rs(bi, bj) + cdouble(batch.out[0][k], batch.out[1][k]);
+      lhs(bi, bj) = rl(bi, bj) - cdouble(batch.out[2][k], batch.out[3][k]);
+    }
+    for (int k = 0; k < count; ++k) {
+      transposed.source[k][bj - j0] = cdouble(batch.out[4][k], batch.out[5][k]);
+      transposed.dipole[k][bj - j0] = cdouble(batch.out[6][k], batch.out[7][k]);
+    }
+  }
+  for (int bi = i0; bi < i1; ++bi) {
+    // Rows bj > bi of column bi (on a diagonal tile; all of them off it).
+    const int first = tile_i == tile_j ? bi + 1 : j0;
+    const cdouble* ts = transposed.source[bi - i0];
+    const cdouble* td = transposed.dipole[bi - i0];
+    for (int bj = first; bj < j1; ++bj) {
+      source(bj, bi) = rs(bj, bi) + ts[bj - j0];
+      lhs(bj, bi) = rl(bj, bi) - td[bj - j0];
+    }
   }
 }
 
@@ -256,7 +415,6 @@ void InfluenceMatrices::assemble_hull_tile(const WaveGreenFunction& green, int t
   const int i0 = tile_i * tile, i1 = std::min(nb_, i0 + tile);
   const int j0 = tile_j * tile, j1 = std::min(nb_, j0 + tile);
   double zf[max_batch], zs[max_batch];
-  WavePart w[max_batch];
   thread_local PairBatch batch;  // ~60 kB: kept off the stack
   const bool moments = far_second_moments_ && green.deep_water();
   auto side = [&](EntrySide& e, int k, int row, int panel) {
@@ -285,11 +443,8 @@ void InfluenceMatrices::assemble_hull_tile(const WaveGreenFunction& green, int t
         ++count;
       }
     }
-    green.evaluate_many(static_cast<std::size_t>(count), batch.R, zf, zs, w);
-    for (int k = 0; k < count; ++k) {
-      const double* g = reinterpret_cast<const double*>(&w[k]);
-      for (int c = 0; c < 8; ++c) batch.g[c][k] = g[c];
-    }
+    double* const g_rows[8] = {batch.g[0], batch.g[1], batch.g[2], batch.g[3], batch.g[4], batch.g[5], batch.g[6], batch.g[7]};
+    green.evaluate_soa(static_cast<std::size_t>(count), batch.R, zf, zs, g_rows);
     pair_entries(count, green.wavenumber(), moments, batch);
     int k = 0;
     for (int bi = i0; bi < i_end; ++bi) {

@@ -66,6 +66,9 @@ class InfluenceMatrices final {
   };
   void assemble_hull_tile(const WaveGreenFunction& green, int tile_i, int tile_j, std::vector<Eigen::MatrixXcd>& lhs,
                           std::vector<Eigen::MatrixXcd>& source) const;
+  // No symmetry plane: the batch reads the mesh's arrays directly (no copies).
+  void assemble_column_tile(const WaveGreenFunction& green, int tile_i, int tile_j, Eigen::MatrixXcd& lhs,
+                            Eigen::MatrixXcd& source) const;
   template <int order>
   void assemble_hull_tile(const WaveGreenFunction& green, int tile_i, int tile_j, std::vector<Eigen::MatrixXcd>& lhs,
                           std::vector<Eigen::MatrixXcd>& source) const;
@@ -83,7 +86,8 @@ class InfluenceMatrices final {
   std::vector<double> x_, y_, z_;
   std::vector<double> cx_, cy_, cz_, nx_, ny_, nz_, area_;
   std::vector<std::vector<QuadraturePoint>> near_points_;  // per full panel, near_order² points
-  std::vector<PanelSecondMoments> moments_;                // per full panel, about its centroid
+  std::vector<PanelSecondMoments> moments_;                // per full panel, about its centroid, halved
+  std::vector<double> mxx_, mxy_, myy_, mxz_, myz_, mzz_;  // the same as arrays
   bool far_second_moments_{true};
   std::vector<std::vector<NearPair>> near_;                // per row
   // Rankine parts per parity, rows × nb: S and 2π δ − D.

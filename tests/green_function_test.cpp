@@ -11,6 +11,8 @@
 #include <functional>
 #include <numbers>
 #include <ostream>
+#include <algorithm>
+#include <vector>
 
 namespace {
 
@@ -271,6 +273,74 @@ TEST(FiniteDepthTable, MatchesExactKernel) {
     }
     std::printf("finite-depth table K %.2f h %.1f: worst relative error %.2e\n", K, h, worst);
     EXPECT_LT(worst, 1e-6) << "K " << K << " h " << h;
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// The batch forms the assembly calls (deep_water_integral_many and the kernels' evaluate_soa)
+// against the single-point forms, over every region of the deep-water table (polar near r = 0,
+// Cartesian, far series, the exact core r < 1e-4) in one shuffled batch longer than a chunk, so
+// that neighbouring points take different regions. They use the same nodes and weights and differ
+// only by the last bits of ln r (glibc's vector log, 4 ulp): 1e-12 relative to max(|f|, 1/r).
+TEST(DeepWaterTable, BatchMatchesSinglePoint) {
+  std::vector<double> X, Y;
+  for (double x : {0.0, 2e-5, 0.01, 0.3, 1.41, 1.999, 2.001, 7.77, 19.9, 23.99, 24.01, 45.0}) {
+    for (double y : {0.0, 3e-5, 0.02, 0.5, 1.99, 2.2, 9.3, 23.0, 31.0}) {
+      if (x == 0 && y == 0) continue;  // the log singularity itself
+      X.push_back(x), Y.push_back(y);
+    }
+  }
+  // A fixed shuffle (no two neighbours from the same row of the sweep).
+  for (std::size_t i = 0; i < X.size(); ++i) {
+    const std::size_t j = (i * 37 + 11) % X.size();
+    std::swap(X[i], X[j]), std::swap(Y[i], Y[j]);
+  }
+  const std::size_t n = X.size();
+  ASSERT_GT(n, 64u);
+  std::vector<double> f(n), fx(n), ej0(n), ej1(n);
+  deep_water_integral_many(n, X.data(), Y.data(), f.data(), fx.data(), ej0.data(), ej1.data());
+  double worst = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const DeepWaterIntegral t = deep_water_integral_fast(X[i], Y[i]);
+    const double scale = std::max(std::abs(t.f), 1.0 / std::hypot(X[i], Y[i]));
+    worst = std::max({worst, std::abs(f[i] - t.f) / scale, std::abs(fx[i] - t.f_X) / scale});
+    const double decay = std::exp(-Y[i]);
+    // e^{−Y}J0, e^{−Y}J1: the tables' (or, in the far region, the direct) values, within 1e-6.
+    EXPECT_NEAR(ej0[i], decay * bessel_j0(X[i]), 1e-6) << X[i] << " " << Y[i];
+    EXPECT_NEAR(ej1[i], decay * bessel_j1(X[i]), 1e-6) << X[i] << " " << Y[i];
+  }
+  std::printf("deep-water batch against single points: worst relative difference %.2e\n", worst);
+  EXPECT_LT(worst, 1e-12);
+
+  // The kernels' structure-of-arrays batch: the deep-water table's own, and the default
+  // (evaluate_many transposed) of the finite-depth table.
+  const double K = 0.6, h = 4.0;
+  const auto deep = make_deep_water_green(K);
+  const auto finite = make_finite_depth_green(K, h, GreenExtent{30.0, -h});
+  std::vector<double> R, z, zeta;
+  for (std::size_t i = 0; i < n; ++i) {
+    R.push_back(std::min(X[i] / K, 29.0));
+    const double depth = std::min(Y[i] / K, 1.9 * h);  // z + ζ within the fluid
+    z.push_back(-0.3 * depth), zeta.push_back(-0.7 * depth);
+  }
+  for (const WaveGreenFunction* g : {deep.get(), finite.get()}) {
+    std::vector<std::vector<double>> rows(8, std::vector<double>(n));
+    double* const out[8] = {rows[0].data(), rows[1].data(), rows[2].data(), rows[3].data(),
+                            rows[4].data(), rows[5].data(), rows[6].data(), rows[7].data()};
+    g->evaluate_soa(n, R.data(), z.data(), zeta.data(), out);
+    double worst_soa = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const WavePart w = g->evaluate(R[i], z[i], zeta[i]);
+      const std::complex<double> single[4] = {w.value, w.d_dR, w.d_dz, w.d_dzeta};
+      const double scale = std::abs(w.value) + std::abs(w.d_dR) + std::abs(w.d_dz) + K / (K * std::hypot(R[i], z[i] + zeta[i]));
+      for (int c = 0; c < 4; ++c) {
+        worst_soa = std::max(worst_soa, std::abs(std::complex<double>(out[2 * c][i], out[2 * c + 1][i]) - single[c]) / scale);
+      }
+    }
+    EXPECT_LT(worst_soa, 1e-12) << (g == deep.get() ? "deep water" : "finite depth");
   }
 }
 
