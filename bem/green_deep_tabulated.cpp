@@ -15,6 +15,7 @@
 // Each node holds four values (one 4-wide vector, so a 4×4 cubic Lagrange stencil is 16 vector
 // multiply-adds); ∂f/∂Y = −f − 1/r exactly. Accuracy against the exact evaluation is checked in
 // tests/green_function_test.cpp (DeepWaterTable*).
+#include "bem/cpu_features.hpp"
 #include "bem/green_function.hpp"
 #include "bem/special_functions.hpp"
 
@@ -273,12 +274,53 @@ void integral_many_baseline(std::size_t count, const double* X, const double* Y,
   return deep_water_wave_part(K, d, n.ej0, n.ej1);
 }
 
-// The batch loop, compiled twice (AVX2 and baseline x86-64) and chosen at load time: the 4-wide
-// node vectors are one AVX register each.
-[[gnu::target_clones("arch=haswell", "default")]]
-void wave_part_many(double K, std::size_t count, const double* R, const double* z, const double* zeta, WavePart* out) {
+// The per-point batch, built for AVX2 + FMA (the 4-wide node vectors are one register each) and
+// for baseline x86-64, chosen by the CPU's features (bem/cpu_features.hpp).
+[[gnu::always_inline]] inline void wave_part_many_body(double K, std::size_t count, const double* R, const double* z,
+                                                       const double* zeta, WavePart* out) {
   const Tables& t = tables();
   for (std::size_t i = 0; i < count; ++i) out[i] = wave_part(t, K, R[i], z[i], zeta[i]);
+}
+[[gnu::target("avx2,fma")]] void wave_part_many_avx2(double K, std::size_t count, const double* R, const double* z,
+                                                    const double* zeta, WavePart* out) {
+  wave_part_many_body(K, count, R, z, zeta, out);
+}
+void wave_part_many_baseline(double K, std::size_t count, const double* R, const double* z, const double* zeta, WavePart* out) {
+  wave_part_many_body(K, count, R, z, zeta, out);
+}
+
+// The structure-of-arrays wave part (deep_water_wave_part across points, f_Y = −f − 1/r), built
+// twice like the batches above.
+[[gnu::always_inline]] inline void wave_part_soa_body(double K, std::size_t count, const double* R, const double* z,
+                                                      const double* zeta, double* const out[8], bool avx2) {
+  constexpr double two_pi = 2 * pi;
+  const double K2 = K * K;
+  alignas(32) double X[chunk], Y[chunk], f[chunk], fx[chunk], ej0[chunk], ej1[chunk];
+  for (std::size_t i0 = 0; i0 < count; i0 += chunk) {
+    const int n = static_cast<int>(std::min<std::size_t>(chunk, count - i0));
+#pragma omp simd
+    for (int k = 0; k < n; ++k) X[k] = K * R[i0 + k], Y[k] = -K * (z[i0 + k] + zeta[i0 + k]);
+    if (avx2) integral_many_avx2(static_cast<std::size_t>(n), X, Y, f, fx, ej0, ej1);
+    else integral_many_baseline(static_cast<std::size_t>(n), X, Y, f, fx, ej0, ej1);
+    double *v_re = out[0] + i0, *v_im = out[1] + i0, *r_re = out[2] + i0, *r_im = out[3] + i0;
+    double *z_re = out[4] + i0, *z_im = out[5] + i0, *s_re = out[6] + i0, *s_im = out[7] + i0;
+#pragma omp simd
+    for (int k = 0; k < n; ++k) {
+      const double fy = -f[k] - 1.0 / std::sqrt(X[k] * X[k] + Y[k] * Y[k]);
+      v_re[k] = 2 * K * f[k], v_im[k] = -two_pi * K * ej0[k];
+      r_re[k] = 2 * K2 * fx[k], r_im[k] = two_pi * K2 * ej1[k];
+      z_re[k] = s_re[k] = -2 * K2 * fy;
+      z_im[k] = s_im[k] = -two_pi * K2 * ej0[k];
+    }
+  }
+}
+[[gnu::target("avx2,fma")]] void wave_part_soa_avx2(double K, std::size_t count, const double* R, const double* z,
+                                                   const double* zeta, double* const out[8]) {
+  wave_part_soa_body(K, count, R, z, zeta, out, true);
+}
+void wave_part_soa_baseline(double K, std::size_t count, const double* R, const double* z, const double* zeta,
+                            double* const out[8]) {
+  wave_part_soa_body(K, count, R, z, zeta, out, false);
 }
 
 class TabulatedDeepWaterGreen final : public WaveGreenFunction {
@@ -286,27 +328,13 @@ class TabulatedDeepWaterGreen final : public WaveGreenFunction {
   explicit TabulatedDeepWaterGreen(double K) : K_(K) { (void)tables(); }
   WavePart evaluate(double R, double z, double zeta) const override { return wave_part(tables(), K_, R, z, zeta); }
   void evaluate_many(std::size_t count, const double* R, const double* z, const double* zeta, WavePart* out) const override {
-    wave_part_many(K_, count, R, z, zeta, out);
+    if (cpu_has_avx2_fma()) wave_part_many_avx2(K_, count, R, z, zeta, out);
+    else wave_part_many_baseline(K_, count, R, z, zeta, out);
   }
   void evaluate_soa(std::size_t count, const double* R, const double* z, const double* zeta,
                     double* const out[8]) const override {
-    constexpr double two_pi = 2 * pi;
-    const double K = K_, K2 = K_ * K_;
-    alignas(32) double X[chunk], Y[chunk], f[chunk], fx[chunk], ej0[chunk], ej1[chunk];
-    for (std::size_t i0 = 0; i0 < count; i0 += chunk) {
-      const int n = static_cast<int>(std::min<std::size_t>(chunk, count - i0));
-      for (int k = 0; k < n; ++k) X[k] = K * R[i0 + k], Y[k] = -K * (z[i0 + k] + zeta[i0 + k]);
-      deep_water_integral_many(static_cast<std::size_t>(n), X, Y, f, fx, ej0, ej1);
-      // deep_water_wave_part, across points (f_Y = −f − 1/r).
-      for (int k = 0; k < n; ++k) {
-        const std::size_t i = i0 + k;
-        const double fy = -f[k] - 1.0 / std::sqrt(X[k] * X[k] + Y[k] * Y[k]);
-        out[0][i] = 2 * K * f[k], out[1][i] = -two_pi * K * ej0[k];
-        out[2][i] = 2 * K2 * fx[k], out[3][i] = two_pi * K2 * ej1[k];
-        out[4][i] = out[6][i] = -2 * K2 * fy;
-        out[5][i] = out[7][i] = -two_pi * K2 * ej0[k];
-      }
-    }
+    if (cpu_has_avx2_fma()) wave_part_soa_avx2(K_, count, R, z, zeta, out);
+    else wave_part_soa_baseline(K_, count, R, z, zeta, out);
   }
   bool has_seabed_image() const override { return false; }
   bool deep_water() const override { return true; }
@@ -325,8 +353,7 @@ DeepWaterIntegral deep_water_integral_fast(double X, double Y) {
 
 void deep_water_integral_many(std::size_t count, const double* X, const double* Y, double* f, double* f_X,
                               double* decay_j0, double* decay_j1) {
-  static const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  if (avx2) integral_many_avx2(count, X, Y, f, f_X, decay_j0, decay_j1);
+  if (cpu_has_avx2_fma()) integral_many_avx2(count, X, Y, f, f_X, decay_j0, decay_j1);
   else integral_many_baseline(count, X, Y, f, f_X, decay_j0, decay_j1);
 }
 

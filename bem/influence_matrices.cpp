@@ -12,6 +12,8 @@
 // The Rankine parts (exact, Newman 1986) are combined into parities once, in the constructor.
 #include "bem/influence_matrices.hpp"
 
+#include "bem/cpu_features.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -26,7 +28,7 @@ using cdouble = std::complex<double>;
 
 // Base panels per tile side: the tile's transposed writes (strided in the column-major matrices)
 // stay in the core's cache; the kernel batch is tile × order points.
-constexpr int tile = 64;
+constexpr int tile = 64;  // InfluenceMatrices::tile_side
 constexpr int max_batch = tile * 4;
 
 // Length of each array of the batch: a power-of-two stride (256 doubles, 2 kB) would put all of
@@ -37,8 +39,7 @@ constexpr int lane = max_batch + 8;
 // is (field point x_bi, panel o·bj) with ∂G/∂ζ, entry b (x_bj, panel o·bi) the transposed one with
 // ∂G/∂z; with `moments`, the deep-water second-moment terms (bem/far_moment_correction.hpp). The
 // batch's data are first copied into contiguous arrays so that the arithmetic is one straight loop
-// over them (compiled for AVX2 and for baseline x86-64, chosen at load time; the moment branch
-// runs scalar: GCC does not vectorise it).
+// over them (compiled for AVX2 + FMA and for baseline x86-64, chosen by the CPU's features).
 struct EntrySide {
   // Field point minus centroid, and the panel's normal, area and halved second moments.
   double dx[lane], dy[lane], nx[lane], ny[lane], nz[lane], area[lane];
@@ -224,20 +225,46 @@ template <bool moments, class SideA, class SideB>
   }
 }
 
-[[gnu::target_clones("arch=haswell", "default")]]
-void pair_entries(int count, double K, bool moments, PairBatch& batch) {
+// Each batch loop built twice, AVX2 + FMA and baseline x86-64, and chosen by the CPU's features
+// (bem/cpu_features.hpp).
+template <bool moments>
+[[gnu::always_inline]] inline void pair_entries_body(int count, double K, PairBatch& batch) {
   const SideArrays a{batch.a}, b{batch.b};
-  if (moments) pair_entries_loop<true>(count, K, a, b, batch);
-  else pair_entries_loop<false>(count, K, a, b, batch);
+  pair_entries_loop<moments>(count, K, a, b, batch);
+}
+[[gnu::target("avx2,fma")]] void pair_entries_avx2(int count, double K, bool moments, PairBatch& batch) {
+  if (moments) pair_entries_body<true>(count, K, batch);
+  else pair_entries_body<false>(count, K, batch);
+}
+void pair_entries_baseline(int count, double K, bool moments, PairBatch& batch) {
+  if (moments) pair_entries_body<true>(count, K, batch);
+  else pair_entries_body<false>(count, K, batch);
+}
+void pair_entries(int count, double K, bool moments, PairBatch& batch) {
+  if (cpu_has_avx2_fma()) pair_entries_avx2(count, K, moments, batch);
+  else pair_entries_baseline(count, K, moments, batch);
 }
 
-// Column bj of a tile without symmetry: R and Z from the mesh's arrays, then the entries.
-[[gnu::target_clones("arch=haswell", "default")]]
-void column_entries(int count, double K, bool moments, const PanelArrays& panels, int i0, int j, PairBatch& batch) {
+// Column bj of a tile without symmetry: the entries from the mesh's arrays.
+template <bool moments>
+[[gnu::always_inline]] inline void column_entries_body(int count, double K, const PanelArrays& panels, int i0, int j,
+                                                       PairBatch& batch) {
   const ColumnPanel a(panels, i0, j);
   const RowPanels b(panels, i0, j);
-  if (moments) pair_entries_loop<true>(count, K, a, b, batch);
-  else pair_entries_loop<false>(count, K, a, b, batch);
+  pair_entries_loop<moments>(count, K, a, b, batch);
+}
+[[gnu::target("avx2,fma")]] void column_entries_avx2(int count, double K, bool moments, const PanelArrays& panels, int i0,
+                                                     int j, PairBatch& batch) {
+  if (moments) column_entries_body<true>(count, K, panels, i0, j, batch);
+  else column_entries_body<false>(count, K, panels, i0, j, batch);
+}
+void column_entries_baseline(int count, double K, bool moments, const PanelArrays& panels, int i0, int j, PairBatch& batch) {
+  if (moments) column_entries_body<true>(count, K, panels, i0, j, batch);
+  else column_entries_body<false>(count, K, panels, i0, j, batch);
+}
+void column_entries(int count, double K, bool moments, const PanelArrays& panels, int i0, int j, PairBatch& batch) {
+  if (cpu_has_avx2_fma()) column_entries_avx2(count, K, moments, panels, i0, j, batch);
+  else column_entries_baseline(count, K, moments, panels, i0, j, batch);
 }
 
 }  // namespace
@@ -311,6 +338,24 @@ InfluenceMatrices::InfluenceMatrices(const PanelMesh& hull, const SymmetryGroup&
       }
     }
   }
+  if (group.order == 1) {
+    // Without symmetry the hull rows are read tile by tile (assemble_column_tile): store them so,
+    // each 64 × 64 tile contiguous, column-major, S and 2π δ − D interleaved. A column segment of
+    // the plain matrices is 8 cache lines in a page of its own, which the hardware prefetcher does
+    // not follow. The lid rows stay in the matrices.
+    tiles_ = (nb_ + tile - 1) / tile;
+    rankine_tiles_.assign(static_cast<std::size_t>(tiles_) * tiles_ * tile * tile * 2, 0.0);
+    for (int bj = 0; bj < nb_; ++bj) {
+      for (int bi = 0; bi < nb_; ++bi) {
+        double* e = rankine_tile_entry(bi, bj);
+        e[0] = rankine_source_[0](bi, bj), e[1] = rankine_lhs_[0](bi, bj);
+      }
+    }
+    const Eigen::MatrixXd lid_source = rankine_source_[0].bottomRows(rows_ - nb_);
+    const Eigen::MatrixXd lid_lhs = rankine_lhs_[0].bottomRows(rows_ - nb_);
+    rankine_source_[0] = lid_source, rankine_lhs_[0] = lid_lhs;
+    lid_row_offset_ = nb_;
+  }
 }
 
 void InfluenceMatrices::add_moment_terms(const DeepWaveDerivatives& g, double R, int row, int panel, cdouble& source,
@@ -371,7 +416,6 @@ void InfluenceMatrices::assemble_column_tile(const WaveGreenFunction& green, int
   const PanelArrays panels{x_.data(),   y_.data(),   cx_.data(),  cy_.data(),  nx_.data(),  ny_.data(),  nz_.data(),
                            area_.data(), mxx_.data(), mxy_.data(), myy_.data(), mxz_.data(), myz_.data(), mzz_.data()};
   double* const g_rows[8] = {batch.g[0], batch.g[1], batch.g[2], batch.g[3], batch.g[4], batch.g[5], batch.g[6], batch.g[7]};
-  const Eigen::MatrixXd &rs = rankine_source_[0], &rl = rankine_lhs_[0];
   for (int bj = j0; bj < j1; ++bj) {
     // Diagonal tiles: the upper triangle bi <= bj only (bi == bj is its own transpose).
     const int count = (tile_i == tile_j ? bj + 1 : i1) - i0;
@@ -386,10 +430,11 @@ void InfluenceMatrices::assemble_column_tile(const WaveGreenFunction& green, int
     column_entries(count, K, moments, panels, i0, bj, batch);
     // Entry (bi, bj) down column bj, contiguous; its transpose (bj, bi) into the tile buffer,
     // written out below column by column (row bj directly would be a strided store per entry).
+    const double* rankine = rankine_tile_entry(i0, bj);  // (S, 2π δ − D) down the column segment
     for (int k = 0; k < count; ++k) {
       const int bi = i0 + k;
-      source(bi, bj) = rs(bi, bj) + cdouble(batch.out[0][k], batch.out[1][k]);
-      lhs(bi, bj) = rl(bi, bj) - cdouble(batch.out[2][k], batch.out[3][k]);
+      source(bi, bj) = rankine[2 * k] + cdouble(batch.out[0][k], batch.out[1][k]);
+      lhs(bi, bj) = rankine[2 * k + 1] - cdouble(batch.out[2][k], batch.out[3][k]);
     }
     for (int k = 0; k < count; ++k) {
       transposed.source[k][bj - j0] = cdouble(batch.out[4][k], batch.out[5][k]);
@@ -401,9 +446,11 @@ void InfluenceMatrices::assemble_column_tile(const WaveGreenFunction& green, int
     const int first = tile_i == tile_j ? bi + 1 : j0;
     const cdouble* ts = transposed.source[bi - i0];
     const cdouble* td = transposed.dipole[bi - i0];
-    for (int bj = first; bj < j1; ++bj) {
-      source(bj, bi) = rs(bj, bi) + ts[bj - j0];
-      lhs(bj, bi) = rl(bj, bi) - td[bj - j0];
+    if (first >= j1) continue;
+    const double* rankine = rankine_tile_entry(first, bi);
+    for (int bj = first; bj < j1; ++bj, rankine += 2) {
+      source(bj, bi) = rankine[0] + ts[bj - j0];
+      lhs(bj, bi) = rankine[1] - td[bj - j0];
     }
   }
 }
@@ -505,8 +552,8 @@ void InfluenceMatrices::assemble_lid_row(const WaveGreenFunction& green, int row
         for (int p = 0; p < order; ++p) s_p[p] += group_.character[p][o] * s, d_p[p] += group_.character[p][o] * d;
       }
       for (int p = 0; p < order; ++p) {
-        source[p](row, b) = rankine_source_[p](row, b) + s_p[p];
-        lhs[p](row, b) = rankine_lhs_[p](row, b) - d_p[p];
+        source[p](row, b) = rankine_source_[p](row - lid_row_offset_, b) + s_p[p];
+        lhs[p](row, b) = rankine_lhs_[p](row - lid_row_offset_, b) - d_p[p];
       }
     }
   }

@@ -59,6 +59,7 @@ class InfluenceMatrices final {
   [[nodiscard]] std::size_t near_pair_count() const;
 
  private:
+  static constexpr int tile_side = 64;  // base panels per side of an assembly tile
   struct NearPair {
     int panel;  // full-mesh panel index
     int base;   // its base panel
@@ -90,8 +91,25 @@ class InfluenceMatrices final {
   std::vector<double> mxx_, mxy_, myy_, mxz_, myz_, mzz_;  // the same as arrays
   bool far_second_moments_{true};
   std::vector<std::vector<NearPair>> near_;                // per row
-  // Rankine parts per parity, rows × nb: S and 2π δ − D.
+  // Rankine parts per parity, rows × nb: S and 2π δ − D; without symmetry the lid rows only
+  // (row r at r − lid_row_offset_), the hull rows being in rankine_tiles_.
   std::vector<Eigen::MatrixXd> rankine_source_, rankine_lhs_;
+  int lid_row_offset_{0};
+  // Without symmetry: the hull rows' (S, 2π δ − D) by 64 × 64 tiles, each contiguous and
+  // column-major, tile (ti, tj) at (ti · tiles_ + tj) · 64² entries.
+  int tiles_{0};
+  std::vector<double> rankine_tiles_;
+  [[nodiscard]] double* rankine_tile_entry(int bi, int bj) {
+    return rankine_tiles_.data() + tile_entry_index(bi, bj);
+  }
+  [[nodiscard]] const double* rankine_tile_entry(int bi, int bj) const {
+    return rankine_tiles_.data() + tile_entry_index(bi, bj);
+  }
+  [[nodiscard]] std::size_t tile_entry_index(int bi, int bj) const {
+    constexpr int side = tile_side;
+    const std::size_t t = static_cast<std::size_t>(bi / side) * tiles_ + bj / side;
+    return 2 * ((t * side + bj % side) * side + bi % side);
+  }
 };
 
 }  // namespace tethys::bem
