@@ -85,8 +85,13 @@ void check_memory(std::size_t bytes) {
 }
 
 // Frequencies in parallel pay up to this many unknowns per system (base hull panels). Measured on
-// this 2-core machine (docs/bem.md, "Threads"); provisional until measured.
-constexpr std::size_t max_frequency_parallel_panels = 2048;
+// this 2-core machine, 10 frequencies, deep water, best of 6 under load 2.6–4.2 (docs/bem.md,
+// "Threads"), 2 threads against 1: 512 panels rows 1.09×, frequencies 1.47× (the threaded LU and
+// tile loop have too little work per thread); 1,024 rows 1.64×, frequencies 1.59× (a tie, and
+// frequencies give the bits of one thread); 2,048 rows 1.83×, frequencies 1.64× (two LUs of 64 MB
+// matrices at once contend for cache and memory). Two symmetry planes at 2,048 panels (4 systems of
+// 512): rows 1.45×, frequencies 1.68×.
+constexpr std::size_t max_frequency_parallel_panels = 1024;
 
 // Planes of symmetry split the problem (the reflection-group decomposition used by WAMIT for
 // ISX/ISY, WAMIT User Manual §3.4): with the reflection group {I, Mx, My, MxMy} of order n, a field on
@@ -246,6 +251,10 @@ struct BemSolver::Impl {
   [[nodiscard]] std::size_t matrix_bytes(int count) const {
     return BemSolver::required_memory(n, group.order, count) * rows / nb;
   }
+  // Frequencies solve_each would have in flight at once with frequencies in parallel.
+  [[nodiscard]] int workers(std::size_t frequencies) const;
+  // Whether solve_each solves whole frequencies on single-threaded workers (ParallelScheme).
+  [[nodiscard]] bool by_frequency(std::size_t frequencies) const;
 };
 
 BemSolver::BemSolver(const PanelMesh& mesh, const Environment& environment, const SolverOptions& options)
@@ -470,27 +479,37 @@ FrequencyResult BemSolver::Impl::solve(Workspace& w, double omega, const std::ve
   return out;
 }
 
-int BemSolver::frequency_workers(std::size_t frequencies) const {
-  const Impl& s = *impl_;
-  const int threads = s.options.threads > 0 ? s.options.threads : omp_get_max_threads();
-  const int workers = static_cast<int>(std::clamp<std::size_t>(frequencies, 1, static_cast<std::size_t>(std::max(threads, 1))));
-  switch (s.options.parallel) {
+int BemSolver::Impl::workers(std::size_t frequencies) const {
+  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  return static_cast<int>(std::clamp<std::size_t>(frequencies, 1, static_cast<std::size_t>(std::max(threads, 1))));
+}
+
+bool BemSolver::Impl::by_frequency(std::size_t frequencies) const {
+  switch (options.parallel) {
     case ParallelScheme::rows:
-      return 1;
+      return false;
     case ParallelScheme::frequencies:
-      return workers;
+      return true;
     case ParallelScheme::automatic:
       break;
   }
-  if (workers < 2 || s.nb > max_frequency_parallel_panels) return 1;
-  return fits_in_memory(s.matrix_bytes(workers)) ? workers : 1;
+  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  return threads > 1 && nb <= max_frequency_parallel_panels && fits_in_memory(matrix_bytes(workers(frequencies)));
+}
+
+int BemSolver::frequency_workers(std::size_t frequencies) const {
+  return impl_->by_frequency(frequencies) ? impl_->workers(frequencies) : 1;
 }
 
 void BemSolver::solve_each(const std::vector<double>& omega, const std::vector<double>& heading_deg, const ResultSink& deliver) {
   Impl& s = *impl_;
   const std::size_t count = omega.size();
-  const int workers = frequency_workers(count);
-  if (workers < 2) {
+  // A lone frequency of a small mesh goes to a single-threaded worker too: then the bits of a
+  // frequency never depend on how many are left (a --resume finishes byte-identical to a whole run).
+  if (count == 0) return;
+  const bool by_frequency = s.by_frequency(count);
+  const int workers = by_frequency ? s.workers(count) : 1;
+  if (!by_frequency) {
     for (std::size_t k = 0; k < count; ++k) {
       if (!deliver(k, solve(omega[k], heading_deg))) return;
     }

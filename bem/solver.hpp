@@ -19,9 +19,10 @@ namespace tethys::bem {
 /// How BemSolver::solve_each shares the threads out. Rows: one frequency at a time, the assembly's
 /// tiles and OpenBLAS's LU on all threads (pays for large meshes). Frequencies: each thread solves
 /// whole frequencies alone with its own work matrices (pays for small meshes, where the threaded LU
-/// and the tile loop scale poorly). Automatic: frequencies when there are several threads, more
-/// than one frequency, at most `frequency_parallel_max_panels` unknowns per system and room for the
-/// extra matrices; rows otherwise.
+/// and the tile loop scale poorly). Automatic: frequencies when there are several threads, at most
+/// `frequency_parallel_max_panels` unknowns per system and room for the extra matrices; rows
+/// otherwise. A lone frequency then goes to one single-threaded worker as well, so that a small
+/// mesh's results are the bits of one thread however many frequencies are left (--resume).
 enum class ParallelScheme { automatic, rows, frequencies };
 
 /// Automatic choice's limit on the unknowns per system (base hull panels); bem/solver.cpp says
@@ -94,8 +95,8 @@ class BemSolver final {
   /// exception) reaches the caller after the frequencies before it were delivered; an exception
   /// from `deliver` stops the run and is rethrown after the workers finish their frequency.
   void solve_each(const std::vector<double>& omega, const std::vector<double>& heading_deg, const ResultSink& deliver);
-  /// Frequencies solve_each would solve at a time for `frequencies` frequencies: 1 = rows in
-  /// parallel, else one worker thread (and set of work matrices) per frequency in flight.
+  /// Frequencies solve_each would have in flight at once for `frequencies` frequencies (one worker
+  /// thread and set of work matrices each); 1 with rows in parallel or a lone frequency.
   [[nodiscard]] int frequency_workers(std::size_t frequencies) const;
 
   [[nodiscard]] const Hydrostatics& hydrostatics() const;

@@ -61,14 +61,15 @@ void expect_identical(const bem::FrequencyResult& one, const bem::FrequencyResul
   EXPECT_EQ(phi, 0.0);
 }
 
-void check_against_one_thread(const PanelMesh& mesh, const bem::Environment& environment, const std::vector<double>& omega) {
+void check_against_one_thread(const PanelMesh& mesh, const bem::Environment& environment, const std::vector<double>& omega,
+                              int workers = 2) {
   std::vector<bem::FrequencyResult> sequential;
   {
     bem::BemSolver solver(mesh, environment, options_for(1, bem::ParallelScheme::rows));
     for (double w : omega) sequential.push_back(solver.solve(w, headings));
   }
   bem::BemSolver solver(mesh, environment, options_for(2, bem::ParallelScheme::automatic));
-  ASSERT_EQ(solver.frequency_workers(omega.size()), 2) << "a " << mesh.size() << "-panel mesh should solve frequencies in parallel";
+  ASSERT_EQ(solver.frequency_workers(omega.size()), workers) << "a " << mesh.size() << "-panel mesh should solve frequencies in parallel";
   const std::vector<bem::FrequencyResult> parallel = solve_all(solver, omega);
   ASSERT_EQ(parallel.size(), omega.size());
   for (std::size_t k = 0; k < omega.size(); ++k) expect_identical(sequential[k], parallel[k]);
@@ -87,6 +88,12 @@ TEST(FrequencyParallel, FiniteDepthTooWithSymmetry) {
   bem::Environment shallow;
   shallow.depth = 4.0;
   check_against_one_thread(mesh, shallow, {0.7, 1.3, 2.0});
+}
+
+TEST(FrequencyParallel, ALoneFrequencyHasTheBitsOfOneThreadToo) {
+  // A --resume with one frequency left must write what the whole run would have written.
+  const PanelMesh mesh = make_vertical_cylinder(1.0, 1.5, 24, 9, 3, true);
+  check_against_one_thread(mesh, bem::Environment{}, {1.4}, 1);
 }
 
 TEST(FrequencyParallel, AnErrorArrivesAfterTheFrequenciesBeforeIt) {
