@@ -85,13 +85,13 @@ void check_memory(std::size_t bytes) {
 }
 
 // Frequencies in parallel pay up to this many unknowns per system (base hull panels). Measured on
-// this 2-core machine, 10 frequencies, deep water, best of 6 under load 2.6–4.2 (docs/bem.md,
-// "Threads"), 2 threads against 1: 512 panels rows 1.09×, frequencies 1.47× (the threaded LU and
-// tile loop have too little work per thread); 1,024 rows 1.64×, frequencies 1.59× (a tie, and
-// frequencies give the bits of one thread); 2,048 rows 1.83×, frequencies 1.64× (two LUs of 64 MB
-// matrices at once contend for cache and memory). Two symmetry planes at 2,048 panels (4 systems of
-// 512): rows 1.45×, frequencies 1.68×.
-constexpr std::size_t max_frequency_parallel_panels = 1024;
+// this 2-core machine at ff11b91 (docs/bem.md, "Threads"; 10 frequencies, deep water, best of 6,
+// load 1.8–3.4), 2 threads against 1, rows / frequencies: 512 panels 0.88× / 1.37× (OpenBLAS's
+// threaded LU and the tile loop have too little work per thread); 768 1.18× / 1.33×; 1,024 1.40–
+// 1.48× / 1.32–1.43× (rows 3–6% ahead); 2,048 1.75× / 1.52× (each worker holds two 64 MB matrices;
+// two LUs at once slow each other). Two symmetry planes at 2,048 (4 systems of 512): 1.21× / 1.46×.
+// The crossover lies between 768 and 1,024.
+constexpr std::size_t max_frequency_parallel_panels = 900;
 
 // Planes of symmetry split the problem (the reflection-group decomposition used by WAMIT for
 // ISX/ISY, WAMIT User Manual §3.4): with the reflection group {I, Mx, My, MxMy} of order n, a field on
@@ -399,8 +399,9 @@ FrequencyResult BemSolver::Impl::solve(Workspace& w, double omega, const std::ve
       zgemm_("N", "N", &gm, &gn, &gk, &alpha, w.source[par].data(), &gm, sigma_p.data(), &gk, &beta, phi_p.data(), &gm);
     }
     const auto t_lu = std::chrono::steady_clock::now();
-    // LAPACKE's _work variants: the plain ones first scan the whole matrix for NaN (~1% of a
-    // frequency at 2,048 panels); the assembly cannot produce one from a checked mesh.
+    // LAPACKE's _work variants: the plain ones first scan the whole matrix for NaN (estimated ~1%
+    // of a frequency at 2,048 panels); a NaN from the assembly now shows in the results instead of
+    // as LAPACKE's error.
     const lapack_int rows = static_cast<lapack_int>(s.rows);
     auto* a = reinterpret_cast<lapack_complex_double*>(w.lhs[par].data());
     auto* b = reinterpret_cast<lapack_complex_double*>(phi_p.data());
