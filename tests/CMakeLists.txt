@@ -8,3 +8,9 @@ target_compile_definitions(tethys_tests PRIVATE TETHYS_SOURCE_DIR="${PROJECT_SOU
                            TETHYS_BINARY="$<TARGET_FILE:tethys>")
 add_dependencies(tethys_tests tethys)
 gtest_discover_tests(tethys_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# The BEM's hot loops have AVX2 + FMA and baseline x86-64 builds chosen by the CPU
+# (bem/cpu_features.hpp): run the kernel, quadrature, symmetry and reference-solution tests again
+# on the baseline builds.
+add_test(NAME BaselineSimd.BemTests
+         COMMAND tethys_tests --gtest_filter=DeepWaterTable.*:FiniteDepthTable.*:WaveQuadrature.*:Symmetry*:Hemisphere*:Cylinder*:Determinism.*)
+set_tests_properties(BaselineSimd.BemTests PROPERTIES ENVIRONMENT TETHYS_BASELINE_SIMD=1 TIMEOUT 600)
