@@ -10,6 +10,7 @@
 #include <lapacke.h>
 
 #include <complex>
+#include <cstdint>
 #include <random>
 #include <vector>
 
@@ -49,6 +50,36 @@ void WaveGreenDeepDirect(benchmark::State& state) {
 void WaveGreenFiniteDepth(benchmark::State& state) {
   const auto g = bem::make_finite_depth_green_exact(0.5, 12.0);
   run_kernel(state, *g, samples(1.0));
+}
+
+// The structure-of-arrays batch the assembly calls (WaveGreenFunction::evaluate_soa), 64 points a
+// call like one tile column; items are points. The samples are those of the single-point
+// benchmarks above (random, so neighbours take different table regions: harder than a tile column).
+void run_batch(benchmark::State& state, const bem::WaveGreenFunction& g, const std::vector<Sample>& s) {
+  constexpr std::size_t batch = 64;
+  std::vector<double> R(s.size()), z(s.size()), zeta(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) R[i] = s[i].R, z[i] = s[i].z, zeta[i] = s[i].zeta;
+  std::vector<std::vector<double>> rows(8, std::vector<double>(batch));
+  double* const out[8] = {rows[0].data(), rows[1].data(), rows[2].data(), rows[3].data(),
+                          rows[4].data(), rows[5].data(), rows[6].data(), rows[7].data()};
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const std::size_t i = (k++ * batch) % s.size();
+    g.evaluate_soa(batch, R.data() + i, z.data() + i, zeta.data() + i, out);
+    benchmark::DoNotOptimize(rows[0].data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * batch));
+}
+
+void WaveGreenDeepBatch(benchmark::State& state) {
+  const auto g = bem::make_deep_water_green(0.5);
+  run_batch(state, *g, samples(1.0));
+}
+void WaveGreenFiniteDepthBatch(benchmark::State& state) {
+  // The per-frequency table over the samples' extent (R <= 20, z, ζ >= −5 m), depth 12 m.
+  const auto g = bem::make_finite_depth_green(0.5, 12.0, bem::GreenExtent{20.0, -5.0});
+  run_batch(state, *g, samples(1.0));
 }
 
 void RankinePanelIntegral(benchmark::State& state) {
@@ -106,6 +137,8 @@ void LapackZgetrf(benchmark::State& state) {
 BENCHMARK(WaveGreenDeepTabulated);
 BENCHMARK(WaveGreenDeepDirect);
 BENCHMARK(WaveGreenFiniteDepth);
+BENCHMARK(WaveGreenDeepBatch);
+BENCHMARK(WaveGreenFiniteDepthBatch);
 BENCHMARK(RankinePanelIntegral);
 BENCHMARK(SolveOneFrequency)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 BENCHMARK(LapackZgetrf)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
