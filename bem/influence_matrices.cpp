@@ -31,25 +31,17 @@ using cdouble = std::complex<double>;
 constexpr int tile = 64;  // InfluenceMatrices::tile_side
 constexpr int max_batch = tile * 4;
 
-// Length of each array of the batch: a power-of-two stride (256 doubles, 2 kB) would put all of
-// them in the same two sets of the L1 cache and evict each other; 8 doubles more spreads them.
-constexpr int lane = max_batch + 8;
+// Length of each array of the batch: a power-of-two stride (64 doubles) would put all of them in
+// the same few sets of the L1 cache and evict each other; 8 doubles more spreads them.
+constexpr int lane = tile + 8;
 
-// The wave-part entries of one batch of centroid pairs, both orientations (see pass 1): entry a
-// is (field point x_bi, panel o·bj) with ∂G/∂ζ, entry b (x_bj, panel o·bi) the transposed one with
-// ∂G/∂z; with `moments`, the deep-water second-moment terms (bem/far_moment_correction.hpp). The
-// batch's data are first copied into contiguous arrays so that the arithmetic is one straight loop
-// over them (compiled for AVX2 + FMA and for baseline x86-64, chosen by the CPU's features).
-struct EntrySide {
-  // Field point minus centroid, and the panel's normal, area and halved second moments.
-  double dx[lane], dy[lane], nx[lane], ny[lane], nz[lane], area[lane];
-  double mxx[lane], mxy[lane], myy[lane], mxz[lane], myz[lane], mzz[lane];
-};
-
+// The wave-part entries of one column segment of a tile for one symmetry operation o: entry a is
+// (field point x_bi, panel o·bj) with ∂G/∂ζ, entry b (x_bj, panel o·bi) the transposed one with
+// ∂G/∂z (see pass 1); with `moments`, the deep-water second-moment terms
+// (bem/far_moment_correction.hpp).
 struct PairBatch {
-  double R[lane], Z[lane];
-  double g[8][lane];  // value, ∂/∂R, ∂/∂z, ∂/∂ζ as (re, im)
-  EntrySide a, b;
+  double R[lane], Z[lane], zeta[lane];
+  double g[8][lane];    // value, ∂/∂R, ∂/∂z, ∂/∂ζ as (re, im)
   double out[8][lane];  // s_a, d_a, s_b, d_b as (re, im)
 };
 
@@ -115,27 +107,11 @@ struct TransposedTile {
 };
 
 // The two sides of a batch entry: field point minus panel centroid (dx, dy) and the panel's
-// normal, area and halved second moments at entry k. SideArrays reads the batch's copies (any
-// symmetry); ColumnPanel and RowPanels read the mesh's own arrays without a copy when there is
-// no symmetry plane: entry k of column bj is (field point i0 + k, panel bj) on side a and (field
-// point bj, panel i0 + k) on side b, one broadcast and one contiguous slice.
-struct SideArrays {
-  const EntrySide& e;
-  [[gnu::always_inline]] double dx(int k) const { return e.dx[k]; }
-  [[gnu::always_inline]] double dy(int k) const { return e.dy[k]; }
-  [[gnu::always_inline]] double nx(int k) const { return e.nx[k]; }
-  [[gnu::always_inline]] double ny(int k) const { return e.ny[k]; }
-  [[gnu::always_inline]] double nz(int k) const { return e.nz[k]; }
-  [[gnu::always_inline]] double area(int k) const { return e.area[k]; }
-  [[gnu::always_inline]] double mxx(int k) const { return e.mxx[k]; }
-  [[gnu::always_inline]] double mxy(int k) const { return e.mxy[k]; }
-  [[gnu::always_inline]] double myy(int k) const { return e.myy[k]; }
-  [[gnu::always_inline]] double mxz(int k) const { return e.mxz[k]; }
-  [[gnu::always_inline]] double myz(int k) const { return e.myz[k]; }
-  [[gnu::always_inline]] double mzz(int k) const { return e.mzz[k]; }
-};
-
-// Per-panel arrays of the mesh (full-mesh index), the moments halved.
+// normal, area and halved second moments at entry k, read from the per-operation panel arrays
+// without a copy: entry k of column bj is (field point i0 + k, panel o·bj) on side a and (field
+// point bj, panel o·(i0 + k)) on side b, one broadcast and one contiguous slice.
+// Per-panel arrays in base-panel order for one symmetry operation o (entry b: panel o·b), the
+// collocation points x, y (base order) with them; the moments halved.
 struct PanelArrays {
   const double *x, *y, *cx, *cy, *nx, *ny, *nz, *area, *mxx, *mxy, *myy, *mxz, *myz, *mzz;
 };
@@ -225,27 +201,9 @@ template <bool moments, class SideA, class SideB>
   }
 }
 
-// Each batch loop built twice, AVX2 + FMA and baseline x86-64, and chosen by the CPU's features
+// The batch loop built twice, AVX2 + FMA and baseline x86-64, and chosen by the CPU's features
 // (bem/cpu_features.hpp).
-template <bool moments>
-[[gnu::always_inline]] inline void pair_entries_body(int count, double K, PairBatch& batch) {
-  const SideArrays a{batch.a}, b{batch.b};
-  pair_entries_loop<moments>(count, K, a, b, batch);
-}
-[[gnu::target("avx2,fma")]] void pair_entries_avx2(int count, double K, bool moments, PairBatch& batch) {
-  if (moments) pair_entries_body<true>(count, K, batch);
-  else pair_entries_body<false>(count, K, batch);
-}
-void pair_entries_baseline(int count, double K, bool moments, PairBatch& batch) {
-  if (moments) pair_entries_body<true>(count, K, batch);
-  else pair_entries_body<false>(count, K, batch);
-}
-void pair_entries(int count, double K, bool moments, PairBatch& batch) {
-  if (cpu_has_avx2_fma()) pair_entries_avx2(count, K, moments, batch);
-  else pair_entries_baseline(count, K, moments, batch);
-}
-
-// Column bj of a tile without symmetry: the entries from the mesh's arrays.
+// Column bj of a tile for one operation: the entries from the operation's panel arrays.
 template <bool moments>
 [[gnu::always_inline]] inline void column_entries_body(int count, double K, const PanelArrays& panels, int i0, int j,
                                                        PairBatch& batch) {
@@ -291,7 +249,6 @@ InfluenceMatrices::InfluenceMatrices(const PanelMesh& hull, const SymmetryGroup&
     PanelSecondMoments m = panel_second_moments(p);
     for (double* v : {&m.xx, &m.xy, &m.yy, &m.xz, &m.yz, &m.zz}) *v *= 0.5;  // the ½ of ½ M : ∇∇f
     moments_.push_back(m);
-    mxx_.push_back(m.xx), mxy_.push_back(m.xy), myy_.push_back(m.yy), mxz_.push_back(m.xz), myz_.push_back(m.yz), mzz_.push_back(m.zz);
   }
   near_.resize(rows_);
   for (int r = 0; r < rows_; ++r) {
@@ -338,23 +295,38 @@ InfluenceMatrices::InfluenceMatrices(const PanelMesh& hull, const SymmetryGroup&
       }
     }
   }
-  if (group.order == 1) {
-    // Without symmetry the hull rows are read tile by tile (assemble_column_tile): store them so,
-    // each 64 × 64 tile contiguous, column-major, S and 2π δ − D interleaved. A column segment of
-    // the plain matrices is 8 cache lines in a page of its own, which the hardware prefetcher does
-    // not follow. The lid rows stay in the matrices.
-    tiles_ = (nb_ + tile - 1) / tile;
-    rankine_tiles_.assign(static_cast<std::size_t>(tiles_) * tiles_ * tile * tile * 2, 0.0);
+  // The hull rows are read tile by tile (assemble_tile): store them so, per parity, each 64 × 64
+  // tile contiguous, column-major, S and 2π δ − D interleaved. A column segment of the plain
+  // matrices is 8 cache lines in a page of its own, which the hardware prefetcher does not follow.
+  // The lid rows stay in the matrices.
+  tiles_ = (nb_ + tile - 1) / tile;
+  rankine_tiles_.resize(group.order);
+  for (int p = 0; p < group.order; ++p) {
+    rankine_tiles_[p].assign(static_cast<std::size_t>(tiles_) * tiles_ * tile * tile * 2, 0.0);
     for (int bj = 0; bj < nb_; ++bj) {
       for (int bi = 0; bi < nb_; ++bi) {
-        double* e = rankine_tile_entry(bi, bj);
-        e[0] = rankine_source_[0](bi, bj), e[1] = rankine_lhs_[0](bi, bj);
+        double* e = rankine_tile_entry(p, bi, bj);
+        e[0] = rankine_source_[p](bi, bj), e[1] = rankine_lhs_[p](bi, bj);
       }
     }
-    const Eigen::MatrixXd lid_source = rankine_source_[0].bottomRows(rows_ - nb_);
-    const Eigen::MatrixXd lid_lhs = rankine_lhs_[0].bottomRows(rows_ - nb_);
-    rankine_source_[0] = lid_source, rankine_lhs_[0] = lid_lhs;
-    lid_row_offset_ = nb_;
+    const Eigen::MatrixXd lid_source = rankine_source_[p].bottomRows(rows_ - nb_);
+    const Eigen::MatrixXd lid_lhs = rankine_lhs_[p].bottomRows(rows_ - nb_);
+    rankine_source_[p] = lid_source, rankine_lhs_[p] = lid_lhs;
+  }
+  lid_row_offset_ = nb_;
+  // Panel data per symmetry operation in base order (entry b: panel o·b), so that a tile column
+  // reads contiguous slices whatever the symmetry.
+  operation_panels_.resize(group.order);
+  for (int o = 0; o < group.order; ++o) {
+    OperationPanels& a = operation_panels_[o];
+    for (int b = 0; b < nb_; ++b) {
+      const int j = group.image[b][o];
+      a.cx.push_back(cx_[j]), a.cy.push_back(cy_[j]), a.cz.push_back(cz_[j]);
+      a.nx.push_back(nx_[j]), a.ny.push_back(ny_[j]), a.nz.push_back(nz_[j]), a.area.push_back(area_[j]);
+      const PanelSecondMoments& m = moments_[j];
+      a.mxx.push_back(m.xx), a.mxy.push_back(m.xy), a.myy.push_back(m.yy);
+      a.mxz.push_back(m.xz), a.myz.push_back(m.yz), a.mzz.push_back(m.zz);
+    }
   }
 }
 
@@ -397,121 +369,99 @@ void InfluenceMatrices::assemble(const WaveGreenFunction& green, std::vector<Eig
 void InfluenceMatrices::assemble_hull_tile(const WaveGreenFunction& green, int tile_i, int tile_j,
                                            std::vector<Eigen::MatrixXcd>& lhs, std::vector<Eigen::MatrixXcd>& source) const {
   switch (group_.order) {
-    case 1: return assemble_column_tile(green, tile_i, tile_j, lhs[0], source[0]);
-    case 2: return assemble_hull_tile<2>(green, tile_i, tile_j, lhs, source);
-    default: return assemble_hull_tile<4>(green, tile_i, tile_j, lhs, source);
-  }
-}
-
-void InfluenceMatrices::assemble_column_tile(const WaveGreenFunction& green, int tile_i, int tile_j, Eigen::MatrixXcd& lhs,
-                                             Eigen::MatrixXcd& source) const {
-  const int i0 = tile_i * tile, i1 = std::min(nb_, i0 + tile);
-  const int j0 = tile_j * tile, j1 = std::min(nb_, j0 + tile);
-  thread_local PairBatch batch;
-  thread_local TransposedTile transposed;
-  double zs[tile];
-  const bool moments = far_second_moments_ && green.deep_water();
-  const double K = green.wavenumber();
-  // Order 1: base panel b is panel b and collocation point b its centroid.
-  const PanelArrays panels{x_.data(),   y_.data(),   cx_.data(),  cy_.data(),  nx_.data(),  ny_.data(),  nz_.data(),
-                           area_.data(), mxx_.data(), mxy_.data(), myy_.data(), mxz_.data(), myz_.data(), mzz_.data()};
-  double* const g_rows[8] = {batch.g[0], batch.g[1], batch.g[2], batch.g[3], batch.g[4], batch.g[5], batch.g[6], batch.g[7]};
-  for (int bj = j0; bj < j1; ++bj) {
-    // Diagonal tiles: the upper triangle bi <= bj only (bi == bj is its own transpose).
-    const int count = (tile_i == tile_j ? bj + 1 : i1) - i0;
-    const double cx = cx_[bj], cy = cy_[bj], cz = cz_[bj];
-    for (int k = 0; k < count; ++k) {
-      const double dx = x_[i0 + k] - cx, dy = y_[i0 + k] - cy;
-      batch.R[k] = std::sqrt(dx * dx + dy * dy);
-      batch.Z[k] = z_[i0 + k] + cz;
-      zs[k] = cz;
-    }
-    green.evaluate_soa(static_cast<std::size_t>(count), batch.R, z_.data() + i0, zs, g_rows);
-    column_entries(count, K, moments, panels, i0, bj, batch);
-    // Entry (bi, bj) down column bj, contiguous; its transpose (bj, bi) into the tile buffer,
-    // written out below column by column (row bj directly would be a strided store per entry).
-    const double* rankine = rankine_tile_entry(i0, bj);  // (S, 2π δ − D) down the column segment
-    for (int k = 0; k < count; ++k) {
-      const int bi = i0 + k;
-      source(bi, bj) = rankine[2 * k] + cdouble(batch.out[0][k], batch.out[1][k]);
-      lhs(bi, bj) = rankine[2 * k + 1] - cdouble(batch.out[2][k], batch.out[3][k]);
-    }
-    for (int k = 0; k < count; ++k) {
-      transposed.source[k][bj - j0] = cdouble(batch.out[4][k], batch.out[5][k]);
-      transposed.dipole[k][bj - j0] = cdouble(batch.out[6][k], batch.out[7][k]);
-    }
-  }
-  for (int bi = i0; bi < i1; ++bi) {
-    // Rows bj > bi of column bi (on a diagonal tile; all of them off it).
-    const int first = tile_i == tile_j ? bi + 1 : j0;
-    const cdouble* ts = transposed.source[bi - i0];
-    const cdouble* td = transposed.dipole[bi - i0];
-    if (first >= j1) continue;
-    const double* rankine = rankine_tile_entry(first, bi);
-    for (int bj = first; bj < j1; ++bj, rankine += 2) {
-      source(bj, bi) = rankine[0] + ts[bj - j0];
-      lhs(bj, bi) = rankine[1] - td[bj - j0];
-    }
+    case 1: return assemble_tile<1>(green, tile_i, tile_j, lhs, source);
+    case 2: return assemble_tile<2>(green, tile_i, tile_j, lhs, source);
+    default: return assemble_tile<4>(green, tile_i, tile_j, lhs, source);
   }
 }
 
 // The group order as a constant, so that the loops over operations and parities unroll.
 template <int order>
-void InfluenceMatrices::assemble_hull_tile(const WaveGreenFunction& green, int tile_i, int tile_j,
-                                           std::vector<Eigen::MatrixXcd>& lhs, std::vector<Eigen::MatrixXcd>& source) const {
+void InfluenceMatrices::assemble_tile(const WaveGreenFunction& green, int tile_i, int tile_j,
+                                      std::vector<Eigen::MatrixXcd>& lhs, std::vector<Eigen::MatrixXcd>& source) const {
   const int i0 = tile_i * tile, i1 = std::min(nb_, i0 + tile);
   const int j0 = tile_j * tile, j1 = std::min(nb_, j0 + tile);
-  double zf[max_batch], zs[max_batch];
-  thread_local PairBatch batch;  // ~60 kB: kept off the stack
+  thread_local PairBatch batch;
+  // Per parity, the column's entries (s, d as re, im: rows 0–3) and their transposes (rows 4–7),
+  // summed over the operations with the parity's characters (order 1: the batch itself).
+  thread_local double parity_sum[4][8][lane];
+  thread_local TransposedTile transposed;  // order 1: the transposes, written out column by column
   const bool moments = far_second_moments_ && green.deep_water();
-  auto side = [&](EntrySide& e, int k, int row, int panel) {
-    e.dx[k] = x_[row] - cx_[panel], e.dy[k] = y_[row] - cy_[panel];
-    e.nx[k] = nx_[panel], e.ny[k] = ny_[panel], e.nz[k] = nz_[panel], e.area[k] = area_[panel];
-    if (!moments) return;
-    const PanelSecondMoments& m = moments_[panel];  // halved in the constructor
-    e.mxx[k] = m.xx, e.mxy[k] = m.xy, e.myy[k] = m.yy, e.mxz[k] = m.xz, e.myz[k] = m.yz, e.mzz[k] = m.zz;
-  };
+  const double K = green.wavenumber();
+  double* const g_rows[8] = {batch.g[0], batch.g[1], batch.g[2], batch.g[3], batch.g[4], batch.g[5], batch.g[6], batch.g[7]};
   for (int bj = j0; bj < j1; ++bj) {
     // Diagonal tiles: the upper triangle bi <= bj only (bi == bj is its own transpose).
-    const int i_end = tile_i == tile_j ? bj + 1 : i1;
-    int count = 0;
-    for (int bi = i0; bi < i_end; ++bi) {
-      for (int o = 0; o < order; ++o) {
-        // Entry (bi, o·bj), field point x_bi and panel j; entry (bj, o·bi) has the same R, z and
-        // ζ swapped, so ∂G/∂ζ there is ∂G/∂z here.
-        const int j = group_.image[bj][o];
-        side(batch.a, count, bi, j);
-        side(batch.b, count, bj, group_.image[bi][o]);
-        const double dx = batch.a.dx[count], dy = batch.a.dy[count];
-        batch.R[count] = std::sqrt(dx * dx + dy * dy);
-        zf[count] = z_[bi];
-        zs[count] = cz_[j];
-        batch.Z[count] = zf[count] + zs[count];
-        ++count;
+    const int count = (tile_i == tile_j ? bj + 1 : i1) - i0;
+    for (int o = 0; o < order; ++o) {
+      // Entry (bi, o·bj): field point x_bi and panel o·bj; entry (bj, o·bi) has the same R, z and
+      // ζ swapped, so ∂G/∂ζ there is ∂G/∂z here.
+      const OperationPanels& op = operation_panels_[o];
+      const PanelArrays panels{x_.data(),  y_.data(),   op.cx.data(),  op.cy.data(),  op.nx.data(),
+                               op.ny.data(), op.nz.data(), op.area.data(), op.mxx.data(), op.mxy.data(),
+                               op.myy.data(), op.mxz.data(), op.myz.data(), op.mzz.data()};
+      const double cx = op.cx[bj], cy = op.cy[bj], cz = op.cz[bj];
+      for (int k = 0; k < count; ++k) {
+        const double dx = x_[i0 + k] - cx, dy = y_[i0 + k] - cy;
+        batch.R[k] = std::sqrt(dx * dx + dy * dy);
+        batch.Z[k] = z_[i0 + k] + cz;
+        batch.zeta[k] = cz;
       }
-    }
-    double* const g_rows[8] = {batch.g[0], batch.g[1], batch.g[2], batch.g[3], batch.g[4], batch.g[5], batch.g[6], batch.g[7]};
-    green.evaluate_soa(static_cast<std::size_t>(count), batch.R, zf, zs, g_rows);
-    pair_entries(count, green.wavenumber(), moments, batch);
-    int k = 0;
-    for (int bi = i0; bi < i_end; ++bi) {
-      cdouble s_ij[4]{}, d_ij[4]{}, s_ji[4]{}, d_ji[4]{};
-      for (int o = 0; o < order; ++o, ++k) {
-        const cdouble sa(batch.out[0][k], batch.out[1][k]), da(batch.out[2][k], batch.out[3][k]);
-        const cdouble sb(batch.out[4][k], batch.out[5][k]), db(batch.out[6][k], batch.out[7][k]);
+      green.evaluate_soa(static_cast<std::size_t>(count), batch.R, z_.data() + i0, batch.zeta, g_rows);
+      column_entries(count, K, moments, panels, i0, bj, batch);
+      if constexpr (order > 1) {
         for (int p = 0; p < order; ++p) {
           const double chi = group_.character[p][o];
-          s_ij[p] += chi * sa, d_ij[p] += chi * da;
-          s_ji[p] += chi * sb, d_ji[p] += chi * db;
+          for (int c = 0; c < 8; ++c) {
+            double* sum = parity_sum[p][c];
+            const double* value = batch.out[c];
+            if (o == 0) {
+              for (int k = 0; k < count; ++k) sum[k] = chi * value[k];
+            } else {
+              for (int k = 0; k < count; ++k) sum[k] += chi * value[k];
+            }
+          }
         }
       }
-      for (int p = 0; p < order; ++p) {
-        source[p](bi, bj) = rankine_source_[p](bi, bj) + s_ij[p];
-        lhs[p](bi, bj) = rankine_lhs_[p](bi, bj) - d_ij[p];
-        if (bi != bj) {
-          source[p](bj, bi) = rankine_source_[p](bj, bi) + s_ji[p];
-          lhs[p](bj, bi) = rankine_lhs_[p](bj, bi) - d_ji[p];
+    }
+    for (int p = 0; p < order; ++p) {
+      const double(*out)[lane] = order == 1 ? batch.out : parity_sum[p];
+      // Entry (bi, bj) down column bj, contiguous.
+      const double* rankine = rankine_tile_entry(p, i0, bj);  // (S, 2π δ − D) down the segment
+      cdouble* source_column = &source[p](i0, bj);
+      cdouble* lhs_column = &lhs[p](i0, bj);
+      for (int k = 0; k < count; ++k) {
+        source_column[k] = cdouble(rankine[2 * k] + out[0][k], out[1][k]);
+        lhs_column[k] = cdouble(rankine[2 * k + 1] - out[2][k], -out[3][k]);
+      }
+      if constexpr (order == 1) {
+        // Its transpose (bj, bi) into the tile buffer, written out below column by column.
+        for (int k = 0; k < count; ++k) {
+          transposed.source[k][bj - j0] = cdouble(out[4][k], out[5][k]);
+          transposed.dipole[k][bj - j0] = cdouble(out[6][k], out[7][k]);
         }
+      } else {
+        // Along row bj (one buffer per parity would outgrow the core's cache).
+        for (int k = 0; k < count; ++k) {
+          const int bi = i0 + k;
+          if (bi == bj) continue;
+          const double* r = rankine_tile_entry(p, bj, bi);
+          source[p](bj, bi) = cdouble(r[0] + out[4][k], out[5][k]);
+          lhs[p](bj, bi) = cdouble(r[1] - out[6][k], -out[7][k]);
+        }
+      }
+    }
+  }
+  if constexpr (order == 1) {
+    for (int bi = i0; bi < i1; ++bi) {
+      // Rows bj > bi of column bi (on a diagonal tile; all of them off it).
+      const int first = tile_i == tile_j ? bi + 1 : j0;
+      if (first >= j1) continue;
+      const cdouble* ts = transposed.source[bi - i0];
+      const cdouble* td = transposed.dipole[bi - i0];
+      const double* rankine = rankine_tile_entry(0, first, bi);
+      for (int bj = first; bj < j1; ++bj, rankine += 2) {
+        source[0](bj, bi) = rankine[0] + ts[bj - j0];
+        lhs[0](bj, bi) = rankine[1] - td[bj - j0];
       }
     }
   }

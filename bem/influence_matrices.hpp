@@ -67,12 +67,9 @@ class InfluenceMatrices final {
   };
   void assemble_hull_tile(const WaveGreenFunction& green, int tile_i, int tile_j, std::vector<Eigen::MatrixXcd>& lhs,
                           std::vector<Eigen::MatrixXcd>& source) const;
-  // No symmetry plane: the batch reads the mesh's arrays directly (no copies).
-  void assemble_column_tile(const WaveGreenFunction& green, int tile_i, int tile_j, Eigen::MatrixXcd& lhs,
-                            Eigen::MatrixXcd& source) const;
   template <int order>
-  void assemble_hull_tile(const WaveGreenFunction& green, int tile_i, int tile_j, std::vector<Eigen::MatrixXcd>& lhs,
-                          std::vector<Eigen::MatrixXcd>& source) const;
+  void assemble_tile(const WaveGreenFunction& green, int tile_i, int tile_j, std::vector<Eigen::MatrixXcd>& lhs,
+                     std::vector<Eigen::MatrixXcd>& source) const;
   void assemble_lid_row(const WaveGreenFunction& green, int row, std::vector<Eigen::MatrixXcd>& lhs,
                         std::vector<Eigen::MatrixXcd>& source) const;
   // The far rule's second-moment terms of entry (row, full panel) into source and dipole.
@@ -88,22 +85,25 @@ class InfluenceMatrices final {
   std::vector<double> cx_, cy_, cz_, nx_, ny_, nz_, area_;
   std::vector<std::vector<QuadraturePoint>> near_points_;  // per full panel, near_order² points
   std::vector<PanelSecondMoments> moments_;                // per full panel, about its centroid, halved
-  std::vector<double> mxx_, mxy_, myy_, mxz_, myz_, mzz_;  // the same as arrays
+  // Per symmetry operation o, the panels o·b in base order b (centroid, normal, area, halved moments).
+  struct OperationPanels {
+    std::vector<double> cx, cy, cz, nx, ny, nz, area, mxx, mxy, myy, mxz, myz, mzz;
+  };
+  std::vector<OperationPanels> operation_panels_;
   bool far_second_moments_{true};
   std::vector<std::vector<NearPair>> near_;                // per row
-  // Rankine parts per parity, rows × nb: S and 2π δ − D; without symmetry the lid rows only
-  // (row r at r − lid_row_offset_), the hull rows being in rankine_tiles_.
+  // Rankine parts per parity, S and 2π δ − D: the lid rows in matrices (row r at r − nb), the hull
+  // rows by 64 × 64 tiles, each contiguous and column-major, tile (ti, tj) at (ti · tiles_ + tj) · 64²
+  // entries.
   std::vector<Eigen::MatrixXd> rankine_source_, rankine_lhs_;
   int lid_row_offset_{0};
-  // Without symmetry: the hull rows' (S, 2π δ − D) by 64 × 64 tiles, each contiguous and
-  // column-major, tile (ti, tj) at (ti · tiles_ + tj) · 64² entries.
   int tiles_{0};
-  std::vector<double> rankine_tiles_;
-  [[nodiscard]] double* rankine_tile_entry(int bi, int bj) {
-    return rankine_tiles_.data() + tile_entry_index(bi, bj);
+  std::vector<std::vector<double>> rankine_tiles_;
+  [[nodiscard]] double* rankine_tile_entry(int parity, int bi, int bj) {
+    return rankine_tiles_[parity].data() + tile_entry_index(bi, bj);
   }
-  [[nodiscard]] const double* rankine_tile_entry(int bi, int bj) const {
-    return rankine_tiles_.data() + tile_entry_index(bi, bj);
+  [[nodiscard]] const double* rankine_tile_entry(int parity, int bi, int bj) const {
+    return rankine_tiles_[parity].data() + tile_entry_index(bi, bj);
   }
   [[nodiscard]] std::size_t tile_entry_index(int bi, int bj) const {
     constexpr int side = tile_side;
