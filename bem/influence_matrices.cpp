@@ -260,8 +260,15 @@ InfluenceMatrices::InfluenceMatrices(const PanelMesh& hull, const SymmetryGroup&
     }
   }
   // Rankine parts: 1/r, 1/r' and, in finite depth, 1/r'' — exact panel integrals — per parity.
-  rankine_source_.assign(group.order, Eigen::MatrixXd(rows_, nb_));
-  rankine_lhs_.assign(group.order, Eigen::MatrixXd(rows_, nb_));
+  // The hull rows are read tile by tile (assemble_tile), so they are stored so: per parity, each
+  // 64 × 64 tile contiguous, column-major, S and 2π δ − D interleaved (a column segment of a plain
+  // matrix is 8 cache lines in a page of its own, which the hardware prefetcher does not follow).
+  // The lid rows go to plain matrices, row r at r − nb.
+  tiles_ = (nb_ + tile - 1) / tile;
+  lid_row_offset_ = nb_;
+  rankine_tiles_.assign(group.order, std::vector<double>(static_cast<std::size_t>(tiles_) * tiles_ * tile * tile * 2, 0.0));
+  rankine_source_.assign(group.order, Eigen::MatrixXd(rows_ - nb_, nb_));
+  rankine_lhs_.assign(group.order, Eigen::MatrixXd(rows_ - nb_, nb_));
   const bool finite = !seabed_image.empty();
 #pragma omp parallel
   {
@@ -287,33 +294,19 @@ InfluenceMatrices::InfluenceMatrices(const PanelMesh& hull, const SymmetryGroup&
             sp += group.character[p][o] * s[group.image[b][o]];
             dp += group.character[p][o] * d[group.image[b][o]];
           }
-          rankine_source_[p](r, b) = sp;
           // Jump of the double layer: 2π on the body; 0 at lid points (inside the body, where the
           // representation must vanish: the extended boundary condition).
-          rankine_lhs_[p](r, b) = (r == b ? two_pi : 0.0) - dp;
+          if (r < nb_) {
+            double* e = rankine_tile_entry(p, r, b);
+            e[0] = sp, e[1] = (r == b ? two_pi : 0.0) - dp;
+          } else {
+            rankine_source_[p](r - nb_, b) = sp;
+            rankine_lhs_[p](r - nb_, b) = -dp;
+          }
         }
       }
     }
   }
-  // The hull rows are read tile by tile (assemble_tile): store them so, per parity, each 64 × 64
-  // tile contiguous, column-major, S and 2π δ − D interleaved. A column segment of the plain
-  // matrices is 8 cache lines in a page of its own, which the hardware prefetcher does not follow.
-  // The lid rows stay in the matrices.
-  tiles_ = (nb_ + tile - 1) / tile;
-  rankine_tiles_.resize(group.order);
-  for (int p = 0; p < group.order; ++p) {
-    rankine_tiles_[p].assign(static_cast<std::size_t>(tiles_) * tiles_ * tile * tile * 2, 0.0);
-    for (int bj = 0; bj < nb_; ++bj) {
-      for (int bi = 0; bi < nb_; ++bi) {
-        double* e = rankine_tile_entry(p, bi, bj);
-        e[0] = rankine_source_[p](bi, bj), e[1] = rankine_lhs_[p](bi, bj);
-      }
-    }
-    const Eigen::MatrixXd lid_source = rankine_source_[p].bottomRows(rows_ - nb_);
-    const Eigen::MatrixXd lid_lhs = rankine_lhs_[p].bottomRows(rows_ - nb_);
-    rankine_source_[p] = lid_source, rankine_lhs_[p] = lid_lhs;
-  }
-  lid_row_offset_ = nb_;
   // Panel data per symmetry operation in base order (entry b: panel o·b), so that a tile column
   // reads contiguous slices whatever the symmetry.
   operation_panels_.resize(group.order);
