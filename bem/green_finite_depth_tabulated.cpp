@@ -180,6 +180,8 @@ class TabulatedFiniteDepthGreen final : public WaveGreenFunction {
 #pragma omp parallel for schedule(dynamic, 1)
     for (int i = 0; i < g.nR; ++i) {
       const double R = i * step;
+      // B's reference Q(R, v0, 0) depends on R alone: once per row, not per node.
+      const Node base = along_v ? Node{0, 0, 0} : remainder(R, 0.5 * v0, 0.5 * v0, false);
       for (int j = 0; j < g.ns; ++j) {
         const double s = s_lo + j * g.ds;
         Node& n = g.nodes[static_cast<std::size_t>(i) * g.ns + j];
@@ -191,7 +193,6 @@ class TabulatedFiniteDepthGreen final : public WaveGreenFunction {
         } else {
           const double dd = std::abs(s);
           const Node full = remainder(R, 0.5 * (v0 + dd), 0.5 * (v0 - dd), false);
-          const Node base = remainder(R, 0.5 * v0, 0.5 * v0, false);
           n = {full.q - base.q, full.q_R - base.q_R, s < 0 ? -full.q_s : full.q_s};
         }
       }
