@@ -16,6 +16,7 @@
 // multiply-adds); ∂f/∂Y = −f − 1/r exactly. Accuracy against the exact evaluation is checked in
 // tests/green_function_test.cpp (DeepWaterTable*).
 #include "bem/cpu_features.hpp"
+#include "bem/cubic_lagrange.hpp"
 #include "bem/green_function.hpp"
 #include "bem/special_functions.hpp"
 
@@ -42,15 +43,6 @@ constexpr std::size_t polar_size = static_cast<std::size_t>(polar_nr) * polar_nu
 
 // (f, ∂f/∂X or r²∂f/∂X/X, e^{−Y}J0(X), e^{−Y}J1(X) or e^{−Y}J1(X)/X) at one node.
 typedef double Node __attribute__((vector_size(32)));
-
-// Cubic Lagrange weights for the 4 nodes at offsets −1, 0, 1, 2 around t ∈ [0, 1).
-[[gnu::always_inline]] inline void cubic_weights(double t, double w[4]) {
-  const double tm1 = t - 1, tm2 = t - 2, tp1 = t + 1;
-  w[0] = -t * tm1 * tm2 / 6;
-  w[1] = tp1 * tm1 * tm2 / 2;
-  w[2] = -tp1 * t * tm2 / 2;
-  w[3] = tp1 * t * tm1 / 6;
-}
 
 struct Tables {
   // One allocation: the polar table (polar_nr × polar_nu, u fastest), then the Cartesian one
@@ -216,12 +208,9 @@ template <bool avx2>
     const double u_hi = n_fast - 3.0, v_hi = n_slow - 3.0;
     const double iu = std::trunc(u < u_hi ? (u > 1.0 ? u : 1.0) : u_hi);
     const double iv = std::trunc(v < v_hi ? (v > 1.0 ? v : 1.0) : v_hi);
-    // cubic_weights, written out (a local array in the loop keeps it scalar).
-    const double tu = u - iu, tv = v - iv;
-    wu[0][k] = -tu * (tu - 1) * (tu - 2) / 6, wu[1][k] = (tu + 1) * (tu - 1) * (tu - 2) / 2;
-    wu[2][k] = -(tu + 1) * tu * (tu - 2) / 2, wu[3][k] = (tu + 1) * tu * (tu - 1) / 6;
-    wv[0][k] = -tv * (tv - 1) * (tv - 2) / 6, wv[1][k] = (tv + 1) * (tv - 1) * (tv - 2) / 2;
-    wv[2][k] = -(tv + 1) * tv * (tv - 2) / 2, wv[3][k] = (tv + 1) * tv * (tv - 1) / 6;
+    const CubicWeights a = cubic_lagrange_weights(u - iu), b = cubic_lagrange_weights(v - iv);
+    wu[0][k] = a.w0, wu[1][k] = a.w1, wu[2][k] = a.w2, wu[3][k] = a.w3;
+    wv[0][k] = b.w0, wv[1][k] = b.w1, wv[2][k] = b.w2, wv[3][k] = b.w3;
     offset[k] = (polar ? 0.0 : static_cast<double>(polar_size)) + (iv - 1) * n_fast + (iu - 1);
     stride[k] = n_fast;
   }
@@ -249,22 +238,22 @@ template <bool avx2>
   }
 }
 
-[[gnu::target("avx2,fma")]] void integral_many_avx2(std::size_t count, const double* X, const double* Y, double* f,
-                                                    double* f_X, double* ej0, double* ej1) {
+template <bool avx2>
+[[gnu::always_inline]] inline void integral_many_body(std::size_t count, const double* X, const double* Y, double* f,
+                                                      double* f_X, double* ej0, double* ej1) {
   const Tables& t = tables();
   for (std::size_t i = 0; i < count; i += chunk) {
     const int n = static_cast<int>(std::min<std::size_t>(chunk, count - i));
-    integral_chunk<true>(t, n, X + i, Y + i, f + i, f_X + i, ej0 + i, ej1 + i);
+    integral_chunk<avx2>(t, n, X + i, Y + i, f + i, f_X + i, ej0 + i, ej1 + i);
   }
 }
-
+[[gnu::target("avx2,fma")]] void integral_many_avx2(std::size_t count, const double* X, const double* Y, double* f,
+                                                    double* f_X, double* ej0, double* ej1) {
+  integral_many_body<true>(count, X, Y, f, f_X, ej0, ej1);
+}
 void integral_many_baseline(std::size_t count, const double* X, const double* Y, double* f, double* f_X, double* ej0,
                             double* ej1) {
-  const Tables& t = tables();
-  for (std::size_t i = 0; i < count; i += chunk) {
-    const int n = static_cast<int>(std::min<std::size_t>(chunk, count - i));
-    integral_chunk<false>(t, n, X + i, Y + i, f + i, f_X + i, ej0 + i, ej1 + i);
-  }
+  integral_many_body<false>(count, X, Y, f, f_X, ej0, ej1);
 }
 
 [[gnu::always_inline]] inline WavePart wave_part(const Tables& t, double K, double R, double z, double zeta) {

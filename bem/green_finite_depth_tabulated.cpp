@@ -8,6 +8,7 @@
 // each tabulated from the exact kernel on a grid of step min(h, 1/k0)/20 over the mesh's extent and
 // interpolated by cubic (4 × 4) Lagrange stencils. The log-singular deep part comes from the
 // process-wide deep-water table, and the imaginary part −π c0 J0(k0 R) is evaluated directly.
+#include "bem/cubic_lagrange.hpp"
 #include "bem/green_function.hpp"
 #include "bem/special_functions.hpp"
 
@@ -27,14 +28,6 @@ constexpr std::size_t max_nodes = 4'000'000;  // beyond, fall back to the exact 
 struct Node {
   double q, q_R, q_s;  // value, ∂/∂R, ∂/∂(v or d)
 };
-
-inline void cubic_weights(double t, double w[4]) {
-  const double tm1 = t - 1, tm2 = t - 2, tp1 = t + 1;
-  w[0] = -t * tm1 * tm2 / 6;
-  w[1] = tp1 * tm1 * tm2 / 2;
-  w[2] = -tp1 * t * tm2 / 2;
-  w[3] = tp1 * t * tm1 / 6;
-}
 
 struct Grid {
   int nR{0}, ns{0};
@@ -60,7 +53,7 @@ struct Grid {
 class TabulatedFiniteDepthGreen final : public WaveGreenFunction {
  public:
   TabulatedFiniteDepthGreen(double K, double h, const GreenExtent& e, std::unique_ptr<WaveGreenFunction> exact)
-      : K_(K), h_(h), k0_(exact->wavenumber()), exact_(std::move(exact)) {
+      : K_(K), k0_(exact->wavenumber()), exact_(std::move(exact)) {
     const double D = std::clamp(-e.min_z, 1e-6 * h, h);
     const double step = std::min(h, 1.0 / k0_) / 20.0;
     const double Rmax = std::max(e.max_horizontal_distance, step) + 3 * step;
@@ -102,11 +95,10 @@ class TabulatedFiniteDepthGreen final : public WaveGreenFunction {
       deep_water_integral_many(n, X, Y, f, fx, ej0, ej1);
       for (std::size_t k = 0; k < n; ++k) {
         const std::size_t i = i0 + k;
-        const WavePart w = inside(R[i], z[i], zeta[i])
-                               ? combine(R[i], z[i], zeta[i], {f[k], fx[k], -f[k] - 1.0 / std::sqrt(X[k] * X[k] + Y[k] * Y[k])})
-                               : exact_->evaluate(R[i], z[i], zeta[i]);
-        const double* g = reinterpret_cast<const double*>(&w);  // std::complex is (re, im)
-        for (int c = 0; c < 8; ++c) out[c][i] = g[c];
+        store_wave_part(inside(R[i], z[i], zeta[i])
+                            ? combine(R[i], z[i], zeta[i], {f[k], fx[k], -f[k] - 1.0 / std::sqrt(X[k] * X[k] + Y[k] * Y[k])})
+                            : exact_->evaluate(R[i], z[i], zeta[i]),
+                        out, i);
       }
     }
   }
@@ -199,7 +191,7 @@ class TabulatedFiniteDepthGreen final : public WaveGreenFunction {
     }
   }
 
-  double K_, h_, k0_, v0_{0}, R_limit_{0}, v_limit_{0}, d_limit_{0};
+  double K_, k0_, v0_{0}, R_limit_{0}, v_limit_{0}, d_limit_{0};
   double exp_2kh_{0}, exp_4kh_{0}, residue_{0}, bessel_step_{1};
   std::vector<std::array<double, 2>> bessel_;  // J0, J1 at k0 i ΔR
   std::unique_ptr<WaveGreenFunction> exact_;

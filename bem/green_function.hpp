@@ -23,6 +23,12 @@ struct WavePart {
   std::complex<double> d_dzeta;  ///< ∂/∂ζ, source depth
 };
 
+/// Writes w as entry i of a structure-of-arrays batch (WaveGreenFunction::evaluate_soa's layout).
+inline void store_wave_part(const WavePart& w, double* const out[8], std::size_t i) {
+  const std::complex<double> parts[4] = {w.value, w.d_dR, w.d_dz, w.d_dzeta};
+  for (int c = 0; c < 4; ++c) out[2 * c][i] = parts[c].real(), out[2 * c + 1][i] = parts[c].imag();
+}
+
 /// Interface of a wave-part kernel at one frequency.
 class WaveGreenFunction {
  public:

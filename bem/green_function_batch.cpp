@@ -12,10 +12,7 @@ void WaveGreenFunction::evaluate_soa(std::size_t count, const double* R, const d
   for (std::size_t i0 = 0; i0 < count; i0 += block) {
     const std::size_t n = std::min(block, count - i0);
     evaluate_many(n, R + i0, z + i0, zeta + i0, w);
-    for (std::size_t k = 0; k < n; ++k) {
-      const double* g = reinterpret_cast<const double*>(&w[k]);  // std::complex is (re, im)
-      for (int c = 0; c < 8; ++c) out[c][i0 + k] = g[c];
-    }
+    for (std::size_t k = 0; k < n; ++k) store_wave_part(w[k], out, i0 + k);
   }
 }
 

@@ -26,10 +26,10 @@ namespace {
 constexpr double two_pi = 2 * std::numbers::pi;
 using cdouble = std::complex<double>;
 
-// Base panels per tile side: the tile's transposed writes (strided in the column-major matrices)
-// stay in the core's cache; the kernel batch is tile × order points.
-constexpr int tile = 64;  // InfluenceMatrices::tile_side
-constexpr int max_batch = tile * 4;
+// Base panels per tile side: a tile's transposed entries (its buffer, or strided writes with
+// symmetry) stay in the core's cache; the kernel batch is one tile column per symmetry operation.
+constexpr int tile = InfluenceMatrices::tile_side;
+constexpr int max_batch = tile * 4;  // a lid row's kernel batch: up to 4 images of `tile` panels
 
 // Length of each array of the batch: a power-of-two stride (64 doubles) would put all of them in
 // the same few sets of the L1 cache and evict each other; 8 doubles more spreads them.
@@ -106,15 +106,17 @@ struct TransposedTile {
   std::complex<double> source[tile][tile], dipole[tile][tile];
 };
 
-// The two sides of a batch entry: field point minus panel centroid (dx, dy) and the panel's
-// normal, area and halved second moments at entry k, read from the per-operation panel arrays
-// without a copy: entry k of column bj is (field point i0 + k, panel o·bj) on side a and (field
-// point bj, panel o·(i0 + k)) on side b, one broadcast and one contiguous slice.
 // Per-panel arrays in base-panel order for one symmetry operation o (entry b: panel o·b), the
 // collocation points x, y (base order) with them; the moments halved.
 struct PanelArrays {
   const double *x, *y, *cx, *cy, *nx, *ny, *nz, *area, *mxx, *mxy, *myy, *mxz, *myz, *mzz;
 };
+
+// The two sides of a batch entry: field point minus panel centroid (dx, dy) and the panel's
+// normal, area and halved second moments at entry k, read from the per-operation panel arrays
+// without a copy: entry k of column bj is (field point i0 + k, panel o·bj) on side a
+// (ColumnPanel) and (field point bj, panel o·(i0 + k)) on side b (RowPanels), one broadcast and
+// one contiguous slice.
 
 struct ColumnPanel {  // panel j for every k, field points x[i0 + k]
   const double *x, *y;
@@ -265,7 +267,6 @@ InfluenceMatrices::InfluenceMatrices(const PanelMesh& hull, const SymmetryGroup&
   // matrix is 8 cache lines in a page of its own, which the hardware prefetcher does not follow).
   // The lid rows go to plain matrices, row r at r − nb.
   tiles_ = (nb_ + tile - 1) / tile;
-  lid_row_offset_ = nb_;
   rankine_tiles_.assign(group.order, std::vector<double>(static_cast<std::size_t>(tiles_) * tiles_ * tile * tile * 2, 0.0));
   rankine_source_.assign(group.order, Eigen::MatrixXd(rows_ - nb_, nb_));
   rankine_lhs_.assign(group.order, Eigen::MatrixXd(rows_ - nb_, nb_));
@@ -382,6 +383,12 @@ void InfluenceMatrices::assemble_tile(const WaveGreenFunction& green, int tile_i
   const bool moments = far_second_moments_ && green.deep_water();
   const double K = green.wavenumber();
   double* const g_rows[8] = {batch.g[0], batch.g[1], batch.g[2], batch.g[3], batch.g[4], batch.g[5], batch.g[6], batch.g[7]};
+  PanelArrays panels[order];
+  for (int o = 0; o < order; ++o) {
+    const OperationPanels& op = operation_panels_[o];
+    panels[o] = {x_.data(),   y_.data(),   op.cx.data(),  op.cy.data(),  op.nx.data(),  op.ny.data(),  op.nz.data(),
+                 op.area.data(), op.mxx.data(), op.mxy.data(), op.myy.data(), op.mxz.data(), op.myz.data(), op.mzz.data()};
+  }
   for (int bj = j0; bj < j1; ++bj) {
     // Diagonal tiles: the upper triangle bi <= bj only (bi == bj is its own transpose).
     const int count = (tile_i == tile_j ? bj + 1 : i1) - i0;
@@ -389,9 +396,6 @@ void InfluenceMatrices::assemble_tile(const WaveGreenFunction& green, int tile_i
       // Entry (bi, o·bj): field point x_bi and panel o·bj; entry (bj, o·bi) has the same R, z and
       // ζ swapped, so ∂G/∂ζ there is ∂G/∂z here.
       const OperationPanels& op = operation_panels_[o];
-      const PanelArrays panels{x_.data(),  y_.data(),   op.cx.data(),  op.cy.data(),  op.nx.data(),
-                               op.ny.data(), op.nz.data(), op.area.data(), op.mxx.data(), op.mxy.data(),
-                               op.myy.data(), op.mxz.data(), op.myz.data(), op.mzz.data()};
       const double cx = op.cx[bj], cy = op.cy[bj], cz = op.cz[bj];
       for (int k = 0; k < count; ++k) {
         const double dx = x_[i0 + k] - cx, dy = y_[i0 + k] - cy;
@@ -400,7 +404,7 @@ void InfluenceMatrices::assemble_tile(const WaveGreenFunction& green, int tile_i
         batch.zeta[k] = cz;
       }
       green.evaluate_soa(static_cast<std::size_t>(count), batch.R, z_.data() + i0, batch.zeta, g_rows);
-      column_entries(count, K, moments, panels, i0, bj, batch);
+      column_entries(count, K, moments, panels[o], i0, bj, batch);
       if constexpr (order > 1) {
         for (int p = 0; p < order; ++p) {
           const double chi = group_.character[p][o];
@@ -495,8 +499,8 @@ void InfluenceMatrices::assemble_lid_row(const WaveGreenFunction& green, int row
         for (int p = 0; p < order; ++p) s_p[p] += group_.character[p][o] * s, d_p[p] += group_.character[p][o] * d;
       }
       for (int p = 0; p < order; ++p) {
-        source[p](row, b) = rankine_source_[p](row - lid_row_offset_, b) + s_p[p];
-        lhs[p](row, b) = rankine_lhs_[p](row - lid_row_offset_, b) - d_p[p];
+        source[p](row, b) = rankine_source_[p](row - nb_, b) + s_p[p];
+        lhs[p](row, b) = rankine_lhs_[p](row - nb_, b) - d_p[p];
       }
     }
   }

@@ -58,8 +58,10 @@ class InfluenceMatrices final {
   /// Pairs (row, full panel) integrated with the near rule (for the benchmark's accounting).
   [[nodiscard]] std::size_t near_pair_count() const;
 
+  /// Base panels per side of an assembly tile (and of the Rankine parts' storage tiles).
+  static constexpr int tile_side = 64;
+
  private:
-  static constexpr int tile_side = 64;  // base panels per side of an assembly tile
   struct NearPair {
     int panel;  // full-mesh panel index
     int base;   // its base panel
@@ -96,7 +98,6 @@ class InfluenceMatrices final {
   // rows by 64 × 64 tiles, each contiguous and column-major, tile (ti, tj) at (ti · tiles_ + tj) · 64²
   // entries.
   std::vector<Eigen::MatrixXd> rankine_source_, rankine_lhs_;
-  int lid_row_offset_{0};
   int tiles_{0};
   std::vector<std::vector<double>> rankine_tiles_;
   [[nodiscard]] double* rankine_tile_entry(int parity, int bi, int bj) {

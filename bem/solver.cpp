@@ -251,6 +251,8 @@ struct BemSolver::Impl {
   [[nodiscard]] std::size_t matrix_bytes(int count) const {
     return BemSolver::required_memory(n, group.order, count) * rows / nb;
   }
+  // The threads a solve may use (SolverOptions::threads; 0 = OpenMP's default).
+  [[nodiscard]] int threads() const;
   // Frequencies solve_each would have in flight at once with frequencies in parallel.
   [[nodiscard]] int workers(std::size_t frequencies) const;
   // Whether solve_each solves whole frequencies on single-threaded workers (ParallelScheme).
@@ -480,9 +482,10 @@ FrequencyResult BemSolver::Impl::solve(Workspace& w, double omega, const std::ve
   return out;
 }
 
+int BemSolver::Impl::threads() const { return options.threads > 0 ? options.threads : omp_get_max_threads(); }
+
 int BemSolver::Impl::workers(std::size_t frequencies) const {
-  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
-  return static_cast<int>(std::clamp<std::size_t>(frequencies, 1, static_cast<std::size_t>(std::max(threads, 1))));
+  return static_cast<int>(std::clamp<std::size_t>(frequencies, 1, static_cast<std::size_t>(std::max(threads(), 1))));
 }
 
 bool BemSolver::Impl::by_frequency(std::size_t frequencies) const {
@@ -494,8 +497,7 @@ bool BemSolver::Impl::by_frequency(std::size_t frequencies) const {
     case ParallelScheme::automatic:
       break;
   }
-  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
-  return threads > 1 && nb <= max_frequency_parallel_panels && fits_in_memory(matrix_bytes(workers(frequencies)));
+  return threads() > 1 && nb <= max_frequency_parallel_panels && fits_in_memory(matrix_bytes(workers(frequencies)));
 }
 
 int BemSolver::frequency_workers(std::size_t frequencies) const {

@@ -114,7 +114,6 @@ int main(int argc, char** argv) {
           }
         }
         total /= frequencies, assembly /= frequencies, lu /= frequencies;
-
         const double nb = static_cast<double>(n) / order;
         const double gflops = order * 8.0 / 3.0 * nb * nb * nb / 1e9 / lu;
         // Matrix entries written per frequency: order parities × nb × nb.
